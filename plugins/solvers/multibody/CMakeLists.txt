@@ -10,6 +10,7 @@ add_library(tdsim_multibody_model STATIC
   park_integrator.cpp
   static_newton.cpp
   eigen_sparse_solver.cpp
+  static_start.cpp
   multibody_run.cpp)
 target_include_directories(tdsim_multibody_model PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tdsim_multibody_model PUBLIC tdsim::tdsim Eigen3::Eigen OpenMP::OpenMP_CXX)

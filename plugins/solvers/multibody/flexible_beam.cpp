@@ -131,6 +131,40 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) 
   fw += qw;
 }
 
+void FlexibleBeam::add_gravity_stiffness(const double* q, double scale, Eigen::MatrixXd& D) const {
+  if (weight_per_length_ == 0.0) return;
+  const int H = modes_->count();
+  const Eigen::Map<const Eigen::VectorXd> w(q + 6, H);
+  const V3<double> ang{q[3], q[4], q[5]};
+  const Eigen::Matrix3d A = to_eigen(orientation(q));
+  const Eigen::Matrix3d G = to_eigen(angular_velocity_matrix(ang));
+  const double mu = modes_->section().mass_per_length;
+  // dFb/dtheta = [Fb]x G (A' = A [omega]x, omega = G theta'); u = rho + Phi w.
+  Eigen::Vector3d qpi = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d dqpi_dth = Eigen::Matrix3d::Zero();
+  Eigen::MatrixXd dqpi_dw = Eigen::MatrixXd::Zero(3, H), dfw_dth = Eigen::MatrixXd::Zero(H, 3);
+  for (const ModeSample& s : modes_->samples()) {
+    const Eigen::Vector3d F(0, 0, weight_per_length_ * s.mass / mu);
+    const Eigen::Vector3d Fb = A.transpose() * F;
+    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi * w;
+    const Eigen::Matrix3d FbxG = skew(Fb) * G;
+    qpi += u.cross(Fb);
+    dqpi_dth += skew(u) * FbxG;
+    dqpi_dw -= skew(Fb) * s.phi;
+    dfw_dth += s.phi.transpose() * FbxG;
+  }
+  const double cb = std::cos(q[4]), sb = std::sin(q[4]), cp = std::cos(q[5]), sp = std::sin(q[5]);
+  Eigen::Matrix3d dG_db, dG_dp;
+  dG_db << -cp * sb, 0, 0, sp * sb, 0, 0, cb, 0, 0;
+  dG_dp << -sp * cb, cp, 0, -cp * cb, -sp, 0, 0, 0, 0;
+  Eigen::Matrix3d dfth_dth = G.transpose() * dqpi_dth;
+  dfth_dth.col(1) += dG_db.transpose() * qpi;
+  dfth_dth.col(2) += dG_dp.transpose() * qpi;
+  D.block(3, 3, 3, 3) -= scale * dfth_dth;
+  D.block(3, 6, 3, H) -= scale * (G.transpose() * dqpi_dw);
+  D.block(6, 3, H, 3) -= scale * dfw_dth;
+}
+
 double FlexibleBeam::strain_energy(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
   const double g = 0.5 * w.dot(geometric_ * w);

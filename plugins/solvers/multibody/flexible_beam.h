@@ -58,6 +58,13 @@ class FlexibleBeam {
   double strain_energy(const double* q) const;
   // d^2 U / dw^2 at q (H x H): the modal stiffness plus the geometric terms.
   Eigen::MatrixXd elastic_hessian(const double* q) const;
+  // k_a = EA / L (with the connections' compensation), N/m.
+  double axial_stiffness() const { return axial_stiffness_; }
+  // Adds -scale * d(gravity forces)/dq to D (n x n): the weight's generalised forces turn
+  // with the frame (on the angles and, through A^T, on the modes) and its moment arm
+  // grows with the modes. Small next to the beam's stiffness, but the only stiffness of
+  // the spin against the bending modes: without it Newton converges only linearly.
+  void add_gravity_stiffness(const double* q, double scale, Eigen::MatrixXd& D) const;
   // Axial force of the beam, k_a e (N, + in tension).
   double axial_force(const double* q) const;
   // Position of node 2.

@@ -87,36 +87,12 @@ void fill_result(const Case& c, const Operation& op, const StringLayout& layout,
 
 }  // namespace
 
-void set_initial_from_static(const MultibodyModel& m, const std::vector<double>& tension,
-                             const std::vector<double>& torque, const std::vector<double>& stretch,
-                             const std::vector<double>& twist, std::vector<double>& x) {
-  const int nb = m.beam_count();
-  std::vector<V3<double>> P(nb + 1);
-  for (int i = 0; i <= nb; ++i) P[i] = m.env.well->at(m.node_md[i] + (i == 0 ? 0.0 : stretch[i])).position;
-  for (int i = 0; i < nb; ++i) {
-    const FlexibleBeam& b = m.beams[i];
-    double* q = x.data() + m.offsets[i];
-    // Elastic stretch and twist of the beam: its constraint modes of node 2 (w[2]: axial,
-    // w[5]: torsion) under the static axial force and torque (section 3.2.2).
-    q[6 + 2] = tension[i] / b.stiffness()(2, 2);
-    q[6 + 5] = -torque[i] / b.stiffness()(5, 5);
-    if (i == 0) continue;  // the held top keeps its frame
-    for (int k = 0; k < 3; ++k) q[k] = P[i][k];
-    V3<double> d = sub(P[i + 1], P[i]);
-    d = scale(1.0 / norm3(d), d);
-    const V3<double> db = mul_t(b.a_ref(), d);
-    q[4] = std::asin(std::clamp(db[0], -1.0, 1.0));
-    q[3] = std::atan2(-db[1], db[2]);
-    q[5] = -twist[i];
-  }
-}
-
 EngineResult run_operation(const Case& c, const Operation& op, const EngineContext& ctx, const RunOptions& opt) {
   // static-newton: solve_static (static_newton.h) exists but does not yet converge on
   // curved cases, so it is not offered.
   if (opt.algorithm == "static-newton")
     throw InputError("models.multibody.algorithm: static-newton is not implemented yet (use three-step or dynamic)");
-  if (opt.algorithm != "three-step" && opt.algorithm != "dynamic")
+  if (opt.algorithm != "three-step" && opt.algorithm != "dynamic" && opt.algorithm != "static-newton")
     throw InputError("models.multibody.algorithm: unknown algorithm '" + opt.algorithm + "'");
 #ifndef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
   if (opt.algorithm != "dynamic")
@@ -147,16 +123,26 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
       note = " (static chain locked up: started from the unloaded string)";
     } else {
       const int nb = model.beam_count();
-      std::vector<double> tension(nb), torque(nb), stretch(nb + 1), twist(nb + 1);
+      StaticStart st;
+      st.tension.resize(nb);
+      st.torque.resize(nb);
       for (int i = 0; i < nb; ++i) {
-        tension[i] = chain.segments[i].mean_tension();
-        torque[i] = chain.segments[i].torque;
+        st.tension[i] = chain.segments[i].mean_tension();
+        st.torque[i] = chain.segments[i].torque;
       }
+      // Each node at the wall where the chain's contact force presses it (StaticStart).
+      st.lateral.assign(nb + 1, V3<double>{0.0, 0.0, 0.0});
       for (int i = 0; i <= nb; ++i) {
-        stretch[i] = chain.nodes[i].stretch;
-        twist[i] = chain.nodes[i].twist;
+        const static_chain::NodeState& nd = chain.nodes[i];
+        st.stretch.push_back(nd.stretch);
+        st.twist.push_back(nd.twist);
+        const double dn = tdsim::norm(nd.contact_direction);
+        if (i == 0 || !(nd.normal_force > 0.0) || !(dn > 0.5) || !ctx.contact) continue;
+        const double md = model.node_md[i] + nd.stretch;
+        const double r = wall_offset(*ctx.contact, nd.normal_force, nd.contact_radius, c.hole_at(md).diameter);
+        for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * nd.contact_direction[k] / dn;
       }
-      set_initial_from_static(model, tension, torque, stretch, twist, x);
+      set_initial_from_static(model, st, x);
     }
   }
 #endif

@@ -13,7 +13,7 @@ ParkIntegrator::ParkIntegrator(SystemAssembly& system, LinearSolver& solver, con
   if (!solver_.analyze(n, sys_.col_ptr().data(), sys_.row_index().data()))
     throw std::runtime_error("multibody: linear solver cannot analyse the pattern: " + solver_.last_error());
   a_.assign(n, 0.0);
-  xhat_ = vhat_ = x_ = v_ = rhs_ = a_;
+  xhat_ = vhat_ = x_ = v_ = rhs_ = step_ = a_;
 }
 
 void ParkIntegrator::reset(const std::vector<double>& x, const std::vector<double>& v) {
@@ -52,6 +52,11 @@ bool ParkIntegrator::step(double h) {
   // and the factorisation only when needed).
   bool refresh = true;
   double previous = 0.0;
+  // Backtracking: a correction that raises the residual norm is halved (up to four times).
+  // A node at first touch of the wall (the normal force has a kink there) otherwise makes
+  // Newton jump back and forth between the two sides of the kink for ever.
+  double accepted_norm = 0.0;
+  int backtracks = 0;
   for (; it < opt_.max_newton_iterations; ++it) {
     for (int i = 0; i < n; ++i) {
       v_[i] = vhat_[i] + beta * a[i];
@@ -60,22 +65,35 @@ bool ParkIntegrator::step(double h) {
     sys_.evaluate(x_.data(), v_.data(), a.data(), refresh, 1.0, beta, beta * beta);
     const auto& R = sys_.residual();
     bool finite = true;
+    double norm = 0.0;
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(R[i])) {
         finite = false;
         break;
       }
-      rhs_[i] = -R[i];
+      norm += R[i] * R[i];
     }
     if (!finite) break;
+    if (it > 0 && norm > accepted_norm && backtracks < 4) {
+      ++backtracks;
+      for (int i = 0; i < n; ++i) {
+        step_[i] *= 0.5;
+        a[i] -= step_[i];
+      }
+      continue;
+    }
+    backtracks = 0;
+    accepted_norm = norm;
+    for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
     if (refresh && !solver_.factor(sys_.values().data())) break;
     if (!solver_.solve(rhs_.data())) break;
     double dmax = 0.0;
     bool ok = true;
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(rhs_[i])) ok = false;
-      a[i] += rhs_[i];
       dmax = std::max(dmax, std::abs(beta * beta * rhs_[i]));
+      step_[i] = rhs_[i];
+      a[i] += rhs_[i];
     }
     if (!ok) break;
     if (dmax <= opt_.newton_tolerance) {
@@ -125,7 +143,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     const double hs = std::min(h, opt_.max_time - t + 1e-12);
     if (!step(hs)) {
       ++rep.rejected;
-      h *= 0.25;
+      h *= 0.5;
       easy = 0;
       // Restart from the last accepted state (the history of the old step size is void).
       const std::vector<double> x0 = xs_[0], v0 = vs_[0];
@@ -135,7 +153,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
         std::snprintf(buf, sizeof buf,
                       "Newton iterations failed at t = %.6g s even with a step of %.3g s (non-finite values, a "
                       "singular matrix or no convergence)",
-                      t, h / 0.25);
+                      t, h / 0.5);
         rep.failed = true;
         rep.message = buf;
         break;
@@ -167,7 +185,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
       break;
     }
     if (last_iterations_ <= 4) {
-      if (++easy >= 5 && h < opt_.max_step) {
+      if (++easy >= 3 && h < opt_.max_step) {
         h = std::min(2.0 * h, opt_.max_step);
         easy = 0;
         const std::vector<double> x0 = xs_[0], v0 = vs_[0];

@@ -70,7 +70,7 @@ class ParkIntegrator {
   LinearSolver& solver_;
   IntegratorOptions opt_;
   std::vector<double> xs_[3], vs_[3];
-  std::vector<double> a_, xhat_, vhat_, x_, v_, rhs_;
+  std::vector<double> a_, xhat_, vhat_, x_, v_, rhs_, step_;
   int order_ = 0;  // number of past states available (1..3)
   int last_iterations_ = 0;
 };

@@ -250,6 +250,7 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     Eigen::MatrixXd& D = diag_[i];
     D = (alpha_m + beta_v * model_.external_damping) * inertia_[i].mass;
     D.block(6, 6, H, H) += beta_v * b.damping() + beta_x * b.elastic_hessian(x_eval_ + o);
+    b.add_gravity_stiffness(x_eval_ + o, beta_x, D);
     if (i > 0) {
       D.topLeftCorner(6, 6) -= beta_v * conn_jv_[i - 1].block<6, 6>(12, 12) + beta_x * conn_jx_[i - 1].block<6, 6>(12, 12);
     }

@@ -1,0 +1,97 @@
+#include "static_start.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tdsim::multibody {
+
+namespace {
+
+// The wall point of node `node` if it sat at md s: the centreline point plus its lateral
+// displacement, made normal to the tangent at s.
+V3<double> wall_point(const MultibodyModel& m, const StaticStart& st, int node, double s, WellPoint* wp_out) {
+  const WellPoint wp = m.env.well->at(s);
+  if (wp_out) *wp_out = wp;
+  if (static_cast<int>(st.lateral.size()) <= node) return wp.position;
+  const V3<double>& l = st.lateral[node];
+  const V3<double> ln = sub(l, scale(dot(l, wp.tangent), wp.tangent));
+  const double r = norm3(l), rn = norm3(ln);
+  if (!(rn > 0.0)) return wp.position;
+  return add(wp.position, scale(r / rn, ln));
+}
+
+// Tilts (a, b) of A_ref Rx(a) Ry(b) that take the reference z to the unit vector d.
+void tilt_to(const M3<double>& a_ref, const V3<double>& d, double* q) {
+  const V3<double> db = mul_t(a_ref, d);
+  q[4] = std::asin(std::clamp(db[0], -1.0, 1.0));
+  q[3] = std::atan2(-db[1], db[2]);
+}
+
+}  // namespace
+
+double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter) {
+  const double clearance = 0.5 * hole_diameter - contact_radius;
+  if (!(normal_force > 0.0)) return clearance;
+  // Newton on N(delta) = normal_force from a 1 mm guess; the step is limited to halving
+  // delta so that it stays in the contact (the laws are monotone in delta).
+  ContactInput in;
+  in.contact_radius = contact_radius;
+  in.hole_diameter = hole_diameter;
+  double delta = 1e-3;
+  for (int it = 0; it < 60; ++it) {
+    in.penetration = delta;
+    const ContactOutput out = law.evaluate(in);
+    if (!(out.dforce_dpenetration > 0.0)) break;
+    const double step = (out.normal_force - normal_force) / out.dforce_dpenetration;
+    delta = std::max(0.5 * delta, delta - step);
+    if (std::abs(step) < 1e-12) break;
+  }
+  return clearance + delta;
+}
+
+void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std::vector<double>& x) {
+  const int nb = m.beam_count();
+  double s = m.node_md[0];
+  V3<double> P{x[0], x[1], x[2]};
+  for (int i = 0; i < nb; ++i) {
+    const FlexibleBeam& b = m.beams[i];
+    double* q = x.data() + m.offsets[i];
+    WellPoint wp_i = m.env.well->at(s);
+    if (i > 0) {  // the held top keeps its frame
+      for (int k = 0; k < 3; ++k) q[k] = P[k];
+      tilt_to(b.a_ref(), wp_i.tangent, q);
+      q[5] = -st.twist[i];
+    }
+    const M3<double> A = b.orientation(q);
+    const double L = b.length();
+    const double k_a = b.axial_stiffness();
+    // Share of the bending turn the beam takes; the connections at its ends take the rest.
+    double removed = 0.0;
+    if (i > 0) removed += 0.5 * m.connections[i - 1].length;
+    if (i + 1 < nb) removed += 0.5 * m.connections[i].length;
+    const double share = (L - removed) / L;
+    const V3<double> d0 = i + 1 < nb ? m.connections[i].d0 : V3<double>{0.0, 0.0, 0.0};
+    q[6 + 5] = -st.torque[i] / b.stiffness()(5, 5);
+    double sn = m.node_md[i + 1] + st.stretch[i + 1];
+    V3<double> W{};
+    for (int it = 0; it < 6; ++it) {
+      WellPoint wp;
+      W = wall_point(m, st, i + 1, sn, &wp);
+      const V3<double> tau = mul_t(A, wp.tangent);  // the next tangent in this frame
+      q[6 + 3] = -share * tau[1];
+      q[6 + 4] = share * tau[0];
+      const V3<double> p2 = sub(W, mul(A, d0));
+      const V3<double> u = mul_t(A, sub(p2, P));
+      q[6 + 0] = u[0];
+      q[6 + 1] = u[1];
+      q[6 + 2] = u[2] - L;
+      const double error = st.tension[i] - b.axial_force(q);
+      sn += error / k_a;
+      if (std::abs(error) < 1e-3) break;
+    }
+    P = W;
+    s = sn;
+  }
+}
+
+}  // namespace tdsim::multibody

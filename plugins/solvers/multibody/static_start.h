@@ -1,0 +1,44 @@
+// The initial state of the three-step algorithm (paper section 3.2.2, README "Three-step
+// start"): the multibody coordinates that reproduce the static chain's solution.
+//
+// The paper sets the frame positions from the chain's stretch and the first longitudinal
+// and torsional modal coordinates from its axial forces and torques. A start that is in
+// equilibrium only axially and in torsion still has to fall across the hole clearance and
+// to bend into the well's curvature, a transient of its own that costs most of the
+// integration. So here every node is also put where the chain presses it, on the wall, and
+// every beam is bent along the hole:
+// - node i at the wall point of md s_i: the centreline point plus the clearance (and the
+//   contact law's penetration at the chain's normal force) along the chain's contact
+//   direction; s_i such that the beam above carries exactly the chain's axial force;
+// - each frame along the hole tangent at its node, spun by the chain's twist;
+// - node 2's elastic rotation the turn of the tangent over the beam, minus the part the
+//   connection takes (the connection stands for a piece l_c of beam, README "Connections"),
+//   so that beam and connection carry the same bending moment EI kappa;
+// - node 2's elastic displacement whatever puts it at the next node (less the connection's
+//   stress-free gap); its torsional mode -M / k_t from the chain's torque.
+#pragma once
+
+#include <vector>
+
+#include "system_model.h"
+
+namespace tdsim::multibody {
+
+struct StaticStart {
+  std::vector<double> tension;  // per beam, N: mean axial force (+ tension)
+  std::vector<double> torque;   // per beam, N*m (+ in the direction of rotation)
+  std::vector<double> stretch;  // per node, m: axial displacement downhole relative to the top
+  std::vector<double> twist;    // per node, rad: lag behind the top
+  // Per node (may be empty): the displacement off the centreline, global, m (the wall
+  // position where the chain's contact force presses the node).
+  std::vector<V3<double>> lateral;
+};
+
+// Writes the coordinates of every beam but the held top frame into x (size model.size()).
+void set_initial_from_static(const MultibodyModel& model, const StaticStart& start, std::vector<double>& x);
+
+// Where a node pressed on the wall with normal force N sits off the centreline: the
+// distance D / 2 - r_c + delta with delta the contact law's penetration at N.
+double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter);
+
+}  // namespace tdsim::multibody
