@@ -76,9 +76,30 @@ template <class T> inline M3<T> rot_z(const T& a) {
   return {{{c, -s, T(0.0)}, {s, c, T(0.0)}, {T(0.0), T(0.0), T(1.0)}}};
 }
 
+// A matrix function of three scalars evaluated on Dual<N> by the chain rule through its
+// three inputs: the function itself runs on Dual<3> (cheap), and each of the nine outputs
+// gets d out / d in_k times the inputs' N-wide derivatives. For the rotations of an element
+// seeded on 36 coordinates this is ~4x less work than running the function on Dual<36>.
+template <int N, class F> inline M3<Dual<N>> through_three(const V3<Dual<N>>& in, F f) {
+  const V3<Dual<3>> x{Dual<3>::variable(in[0].v, 0), Dual<3>::variable(in[1].v, 1), Dual<3>::variable(in[2].v, 2)};
+  const M3<Dual<3>> y = f(x);
+  M3<Dual<N>> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Dual<N>& o = out[i][j];
+      o.v = y[i][j].v;
+      for (int l = 0; l < N; ++l) o.d[l] = y[i][j].d[0] * in[0].d[l] + y[i][j].d[1] * in[1].d[l] + y[i][j].d[2] * in[2].d[l];
+    }
+  return out;
+}
+
 // Rx(a) Ry(b) Rz(phi).
-template <class T> inline M3<T> cardan(const V3<T>& angles) {
+template <class T> inline M3<T> cardan_of(const V3<T>& angles) {
   return mul(mul(rot_x(angles[0]), rot_y(angles[1])), rot_z(angles[2]));
+}
+template <class T> inline M3<T> cardan(const V3<T>& angles) { return cardan_of(angles); }
+template <int N> inline M3<Dual<N>> cardan(const V3<Dual<N>>& angles) {
+  return through_three(angles, [](const V3<Dual<3>>& a) { return cardan_of(a); });
 }
 
 // omega_body = G * angle rates for A = Rx(a) Ry(b) Rz(phi).
@@ -102,7 +123,12 @@ inline V3<double> angular_velocity_matrix_rate_times(const V3<double>& angles, c
 
 // Cayley map of a small rotation vector psi: an exactly orthogonal matrix equal to
 // I + [psi]x to first order (the orientation of a beam node from its elastic rotation).
-template <class T> inline M3<T> cayley(const V3<T>& p) {
+template <class T> inline M3<T> cayley_of(const V3<T>& p);
+template <class T> inline M3<T> cayley(const V3<T>& p) { return cayley_of(p); }
+template <int N> inline M3<Dual<N>> cayley(const V3<Dual<N>>& p) {
+  return through_three(p, [](const V3<Dual<3>>& a) { return cayley_of(a); });
+}
+template <class T> inline M3<T> cayley_of(const V3<T>& p) {
   const T k = 4.0 / (4.0 + dot(p, p));
   // [p]x and [p]x^2 = p p^T - |p|^2 I
   const T pp = dot(p, p);

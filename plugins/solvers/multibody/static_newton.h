@@ -14,11 +14,13 @@
 namespace tdsim::multibody {
 
 struct StaticNewtonOptions {
-  int max_iterations = 400;
+  int max_iterations = 1000;
   double residual_tolerance = 1.0;  // N (force_residual)
   double max_translation = 0.01;    // m per iteration, step limit of any frame or node
-  double initial_lambda = 1e4;      // 1/s2: weight of the mass matrix in the first steps
-  double min_lambda = 0.0;
+  double initial_lambda = 1e3;      // 1/s2: weight of the mass matrix in the first steps
+  double lambda_decrease = 0.5;     // lambda shrinks by this (times the residual ratio) per step
+  double growth_limit = 1e6;        // a step that multiplies |R| by more is taken back
+  double lambda_floor = 1.0;        // 1/s2: below it lambda is 0 (plain Newton)
   // (max_iterations counts refused steps too)
 };
 
