@@ -52,7 +52,7 @@ tdsim_param_spec number(const char* name, const char* unit, double def, double l
 
 const tdsim_param_spec kParams[] = {
     {"algorithm", TDSIM_PARAM_CHOICE, "", 0, 0, 0, "three-step", "three-step|dynamic|static-newton",
-     "three-step: start from the static chain (paper 3.2); dynamic: from the unloaded string; static-newton: not yet"},
+     "three-step: start from the static chain (paper 3.2); dynamic: from the unloaded string; static-newton: the equilibrium directly (pseudo-transient Newton from the three-step start)"},
     number("beams_per_joint", "", 2.0, 0.01, 100.0, "beams per joint length (the shared segmentation)"),
     {"normal_modes", TDSIM_PARAM_INTEGER, "", 0, 0, 12, nullptr, nullptr,
      "fixed-interface normal modes per beam beyond the 6 constraint modes"},

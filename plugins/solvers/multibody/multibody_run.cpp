@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "eigen_sparse_solver.h"
@@ -89,10 +88,6 @@ void fill_result(const Case& c, const Operation& op, const StringLayout& layout,
 }  // namespace
 
 EngineResult run_operation(const Case& c, const Operation& op, const EngineContext& ctx, const RunOptions& opt) {
-  // static-newton: solve_static (static_newton.h) exists but does not yet converge on
-  // curved cases, so it is not offered.
-  if (opt.algorithm == "static-newton" && !std::getenv("TDSIM_MB_STATIC"))
-    throw InputError("models.multibody.algorithm: static-newton is not implemented yet (use three-step or dynamic)");
   if (opt.algorithm != "three-step" && opt.algorithm != "dynamic" && opt.algorithm != "static-newton")
     throw InputError("models.multibody.algorithm: unknown algorithm '" + opt.algorithm + "'");
 #ifndef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace tdsim::multibody {
 
@@ -165,27 +164,6 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     ++rep.steps;
     rep.newton_iterations += last_iterations_;
     rep.kinetic_energy = sys_.kinetic_energy(vs_[0].data());
-    if (std::getenv("TDSIM_MB_KE") && rep.steps % 50 == 0) {
-      const MultibodyModel& m = sys_.model();
-      double e[6] = {0, 0, 0, 0, 0, 0};  // axial r, lateral r, spin, tilt, w lateral/rot, w axial/twist
-      for (int b = 0; b < m.beam_count(); ++b) {
-        const double* q = xs_[0].data() + m.offsets[b];
-        const double* v = vs_[0].data() + m.offsets[b];
-        const M3<double> A = m.beams[b].orientation(q);
-        const V3<double> z{A[0][2], A[1][2], A[2][2]};
-        const double mb = m.beams[b].mass();
-        const double va = v[0] * z[0] + v[1] * z[1] + v[2] * z[2];
-        e[0] += 0.5 * mb * va * va;
-        e[1] += 0.5 * mb * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - va * va);
-        e[2] += v[5] * v[5];
-        e[3] += v[3] * v[3] + v[4] * v[4];
-        e[4] += v[6] * v[6] + v[7] * v[7];
-        e[5] += v[8] * v[8];
-      }
-      std::fprintf(stderr, "KE t=%.3f total %.4g axial %.4g lateral %.4g | rms spin %.3g tilt %.3g wlat %.3g wax %.3g\n", t,
-                   rep.kinetic_energy, e[0], e[1], std::sqrt(e[2] / m.beam_count()), std::sqrt(e[3] / m.beam_count()),
-                   std::sqrt(e[4] / m.beam_count()), std::sqrt(e[5] / m.beam_count()));
-    }
     rep.residual = sys_.force_residual(vs_[0].data());
     if (rep.steps % record_every == 0) rep.history.push_back({t, rep.kinetic_energy, rep.residual});
     if (rep.history.size() >= 20000) {  // thin the history, keep it bounded

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace tdsim::multibody {
 
@@ -38,7 +37,6 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
     rep.residual = sys.force_residual(zero.data());
     rep.iterations = it;
     rep.history.push_back({static_cast<double>(it), 0.0, rep.residual});
-    if (std::getenv("TDSIM_MB_DEBUG")) std::fprintf(stderr, "static it=%d residual=%g lambda=%g\n", it, rep.residual, lambda);
     if (!std::isfinite(rep.residual)) break;
     if (rep.residual < opt.residual_tolerance) {
       rep.converged = true;

@@ -137,26 +137,29 @@ TEST(MultibodyEngine, UnimplementedChoicesAreClearInputErrors) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not implemented"), std::string::npos) << e.what();
   }
-  try {
-    run_operation(c, c.operations[0], plugins.context(1), quick("static-newton"));
-    FAIL() << "static-newton ran";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not implemented"), std::string::npos) << e.what();
-  }
   o = quick("magic");
   EXPECT_THROW(run_operation(c, c.operations[0], plugins.context(1), o), InputError);
 }
 
 #ifdef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
-TEST(MultibodyEngine, ThreeStepAndDynamicReachTheSameEquilibrium) {
+TEST(MultibodyEngine, AllThreeAlgorithmsReachTheSameEquilibrium) {
   Plugins plugins;
   const Case c = testing::case_from_yaml(kCurved);
   const EngineResult dyn = run_operation(c, c.operations[0], plugins.context(1), quick("dynamic"));
   const EngineResult three = run_operation(c, c.operations[0], plugins.context(1), quick("three-step"));
+  const EngineResult direct = run_operation(c, c.operations[0], plugins.context(1), quick("static-newton"));
   ASSERT_TRUE(dyn.converged) << dyn.message;
   ASSERT_TRUE(three.converged) << three.message;
+  ASSERT_TRUE(direct.converged) << direct.message;
   EXPECT_NEAR(three.hook_load, dyn.hook_load, 1e-3 * dyn.hook_load);
   EXPECT_NEAR(three.surface_torque, dyn.surface_torque, 1e-3 * dyn.surface_torque);
+  // The tolerance for static-newton against three-step is 0.5 %; the same
+  // equilibrium to the residual tolerances is much closer.
+  EXPECT_NEAR(direct.hook_load, three.hook_load, 1e-3 * three.hook_load);
+  EXPECT_NEAR(direct.surface_torque, three.surface_torque, 1e-3 * three.surface_torque);
+  // The direct solve reports its iterations as its history.
+  ASSERT_FALSE(direct.series.empty());
+  EXPECT_GT(direct.series[0].rows.size(), 1u);
 }
 #endif
 
