@@ -103,12 +103,14 @@ StringLayout lay_string(const Case& c, double bit_depth) {
   return layout;
 }
 
-std::vector<Segment> segment_string(const StringLayout& layout, double beams_per_joint) {
+std::vector<Segment> segment_string(const StringLayout& layout, double beams_per_joint, double max_length) {
   std::vector<Segment> segments;
   for (std::size_t i = 0; i < layout.components.size(); ++i) {
     const LaidComponent& l = layout.components[i];
     const double length = l.length();
-    const long n = std::max(1L, std::lround(beams_per_joint * length / l.joint_length));
+    long n = std::max(1L, std::lround(beams_per_joint * length / l.joint_length));
+    if (max_length > 0.0 && std::isfinite(max_length) && length / static_cast<double>(n) > max_length)
+      n = static_cast<long>(std::ceil(length / max_length - 1e-9));
     for (long k = 0; k < n; ++k) {
       const double top = l.top_md + length * static_cast<double>(k) / static_cast<double>(n);
       const double bottom = k + 1 == n ? l.bottom_md : l.top_md + length * static_cast<double>(k + 1) / static_cast<double>(n);

@@ -164,6 +164,23 @@ TEST(SegmentString, EqualSegmentsPerComponent) {
   EXPECT_EQ(segment_string(l, 0.001).size(), 3u);
 }
 
+TEST(SegmentString, MaxLengthSplitsLongSegmentsOnly) {
+  const Case c = load_case_from_string(kCase, "layout.yaml");
+  const StringLayout l = lay_string(c, 2000.0);
+  // Half a beam per joint gives 18.8 m pipe, 18.2 m collar and 20 m motor segments; a
+  // 4 m cap cuts every one of them into equal pieces of at most 4 m.
+  const auto plain = segment_string(l, 0.5);
+  const auto capped = segment_string(l, 0.5, 4.0);
+  double longest = 0.0;
+  for (const auto& s : capped) longest = std::max(longest, s.length());
+  EXPECT_LE(longest, 4.0 + 1e-9);
+  EXPECT_DOUBLE_EQ(capped.back().bottom_md, 2000.0);
+  for (std::size_t i = 1; i < capped.size(); ++i) EXPECT_DOUBLE_EQ(capped[i].top_md, capped[i - 1].bottom_md);
+  EXPECT_GT(capped.size(), plain.size());
+  // A cap longer than every segment changes nothing.
+  EXPECT_EQ(segment_string(l, 2.0, 100.0).size(), segment_string(l, 2.0).size());
+}
+
 TEST(SegmentString, Erd10kmHasThePapersBeamCount) {
   const Case c = load_case(fs::path(TDSIM_SHARE_DIR) / "cases" / "erd-10km.yaml");
   const StringLayout l = lay_string(c, c.operations[0].bit_depth);

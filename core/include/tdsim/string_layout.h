@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <limits>
 #include <vector>
 
 #include "tdsim/case.h"
@@ -51,6 +52,9 @@ struct Segment {
 // The segmentation shared by static-chain, simbody and multibody: a component of length
 // L and joint length l gets max(1, round(beams_per_joint * L / l)) equal segments.
 // Returned from the surface down.
-std::vector<Segment> segment_string(const StringLayout& layout, double beams_per_joint);
+// max_length (m, optional): no segment longer; a component without joints (collars laid
+// as one "joint" of their whole length) would otherwise be a single segment.
+std::vector<Segment> segment_string(const StringLayout& layout, double beams_per_joint,
+                                    double max_length = std::numeric_limits<double>::infinity());
 
 }  // namespace tdsim

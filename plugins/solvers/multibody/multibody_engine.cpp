@@ -14,6 +14,7 @@ RunOptions read_options(const tdsim::ParameterSet& p) {
   o.algorithm = p.text("algorithm");
   o.linear_solver = p.text("linear_solver");
   o.model.beams_per_joint = p.number("beams_per_joint");
+  o.model.max_beam_length = p.number("max_beam_length");
   o.model.normal_modes = static_cast<int>(p.integer("normal_modes"));
   o.model.connection_length_ratio = p.number("connection_length_ratio");
   o.model.connection_damping_ratio = p.number("connection_damping_ratio");
@@ -54,6 +55,9 @@ const tdsim_param_spec kParams[] = {
     {"algorithm", TDSIM_PARAM_CHOICE, "", 0, 0, 0, "three-step", "three-step|dynamic|static-newton",
      "three-step: start from the static chain (paper 3.2); dynamic: from the unloaded string; static-newton: the equilibrium directly (pseudo-transient Newton from the three-step start)"},
     number("beams_per_joint", "", 2.0, 0.01, 100.0, "beams per joint length (the shared segmentation)"),
+    number("max_beam_length", "m", 10.0, 0.1, 1000.0,
+           "no beam longer: contacts are only at the beam ends, so a long joint-less component (collars laid as one "
+           "piece) needs several beams to lie on the wall"),
     {"normal_modes", TDSIM_PARAM_INTEGER, "", 0, 0, 12, nullptr, nullptr,
      "fixed-interface normal modes per beam beyond the 6 constraint modes"},
     {"linear_solver", TDSIM_PARAM_TEXT, "", 0, 0, 0, "klu", nullptr, "linear-solver plugin for the Newton matrix"},

@@ -101,7 +101,7 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
   ModelSource src;
   src.kase = &c;
   src.layout = lay_string(c, op.bit_depth > 0.0 ? op.bit_depth : c.well.last_md());
-  src.segments = segment_string(src.layout, opt.model.beams_per_joint);
+  src.segments = segment_string(src.layout, opt.model.beams_per_joint, opt.model.max_beam_length);
   const MultibodyModel model = build_model(src, op, opt.model, ctx.contact, ctx.friction);
   SystemAssembly sys(model, ctx.threads);
   std::unique_ptr<LinearSolver> solver =

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace tdsim::multibody {
 
@@ -164,6 +165,26 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     ++rep.steps;
     rep.newton_iterations += last_iterations_;
     rep.kinetic_energy = sys_.kinetic_energy(vs_[0].data());
+    if (std::getenv("TDSIM_MB_KE") && rep.steps % 100 == 0) {
+      const MultibodyModel& m = sys_.model();
+      // where is the largest out-of-balance: recompute quickly from the residual of the last evaluation
+      const std::vector<double>& Q = sys_.forces();
+      double best = 0; int bb = 0, bk = 0;
+      for (int b = 1; b < m.beam_count(); ++b)
+        for (int k = 0; k < 3; ++k) {
+          const double* v = vs_[0].data() + m.offsets[b];
+          const double f = std::abs(Q[m.offsets[b] + k] + m.external_damping * m.beams[b].mass() * v[k]);
+          if (f > best) { best = f; bb = b; bk = k; }
+        }
+      double vmax = 0; int vb = 0, vk = 0;
+      for (int b = 0; b < m.beam_count(); ++b)
+        for (int k = 0; k < 12; ++k) {
+          const double vv = std::abs(vs_[0][m.offsets[b] + k]) * (k >= 3 && k < 6 ? 0.07 : 1.0);
+          if (vv > vmax) { vmax = vv; vb = b; vk = k; }
+        }
+      std::fprintf(stderr, "KE t=%.2f KE %.3g res %.3g | force imbalance %.3g at beam %d dir %d md %.0f | vmax %.3g beam %d coord %d md %.0f\n", t,
+                   rep.kinetic_energy, rep.residual, best, bb, bk, m.node_md[bb], vmax, vb, vk, m.node_md[vb]);
+    }
     rep.residual = sys_.force_residual(vs_[0].data());
     if (rep.steps % record_every == 0) rep.history.push_back({t, rep.kinetic_energy, rep.residual});
     if (rep.history.size() >= 20000) {  // thin the history, keep it bounded

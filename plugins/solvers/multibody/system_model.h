@@ -30,6 +30,7 @@ struct ContactSite {
 
 struct ModelOptions {
   double beams_per_joint = 2.0;
+  double max_beam_length = 10.0;          // m: no beam longer (segment_string)
   int normal_modes = 0;
   double connection_length_ratio = 0.05;  // l_c / beam length
   double connection_damping_ratio = 1.0;

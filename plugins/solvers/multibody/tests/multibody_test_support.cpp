@@ -47,7 +47,7 @@ std::unique_ptr<TestModel> make_model(const std::string& yaml, const ModelOption
   const Operation& op = t->kase.operations.at(operation);
   t->source.kase = &t->kase;
   t->source.layout = lay_string(t->kase, op.bit_depth > 0.0 ? op.bit_depth : t->kase.well.last_md());
-  t->source.segments = segment_string(t->source.layout, options.beams_per_joint);
+  t->source.segments = segment_string(t->source.layout, options.beams_per_joint, options.max_beam_length);
   t->model = build_model(t->source, op, options, &plugins.contact(), &plugins.friction());
   return t;
 }

@@ -244,6 +244,7 @@ TEST(MultibodyBeam, NormalModesConvergeTheBendingFrequencyOfOneBeam) {
   for (int nm : {0, 4}) {
     ModelOptions opt;
     opt.beams_per_joint = 1;
+    opt.max_beam_length = 2.0 * L;  // one beam whatever its length
     opt.normal_modes = nm;
     auto t = testing::make_model(weightless_case(L, L), opt, plugins);  // one beam
     ASSERT_EQ(t->model.beam_count(), 1);
