@@ -140,13 +140,8 @@ TEST_P(PublicChecksMultibody, SummaryMatchesExpected) {
   EXPECT_EQ(seen, operations);
 }
 
-// s-well is not in this list yet: with the present multibody speed its four operations need
-// well over 17 minutes on 2 cores (rotary drilling still far from rest after minutes), more
-// than the suite's budget. A standalone trip out reached the expected hook load within
-// 0.13 %. It comes back when the engine is fast enough (the performance issue); the README
-// says so.
 INSTANTIATE_TEST_SUITE_P(Checks, PublicChecksMultibody,
-                         ::testing::Values("vertical", "case-w", "horizontal-buckling"));
+                         ::testing::Values("vertical", "case-w", "s-well", "horizontal-buckling"));
 
 TEST(PublicChecksMultibodyVertical, TwistAndStretchAtTheBit) {
   const json closed = read_json(kChecks / "expected.json").at("vertical").at("closed_form");
