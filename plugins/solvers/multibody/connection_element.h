@@ -22,6 +22,11 @@ struct ConnectionParameters {
   std::array<double, 3> k_rot{}, c_rot{};      // N*m/rad, N*m*s/rad: bending x, y, torsion
   V3<double> d0{};                             // m, stress-free relative displacement
   double length = 0.0;                         // m, l_c: the piece of beam it stands for
+  // rad/s: the string turning as a whole at this rate (the first way of friction) bends
+  // the connection of a curved string round and round; the dampers then act on the rates
+  // relative to that turning (a bend fixed in space, seen from the frame turning at
+  // omega about z, has the rate omega (v_y, -v_x, 0)), or they would dissipate.
+  double spin_reference = 0.0;
 };
 
 // The stiffness rule (README: "Connections"): a piece of length l_c of the weaker beam,
@@ -63,9 +68,11 @@ ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const M3<doub
   const V3<T> om_rel = mul_t(R2, sub(mul(A_b, om_b), mul(A_a, add(om_a, V3<T>{va[9], va[10], va[11]}))));
   const V3<T> phi = rotation_vector_small(mul_tn(R2, A_b));
   ConnectionLoads<T> out;
+  const double w = p.spin_reference;
+  const V3<T> d_turn{w * d[1], -(w * d[0]), T(0.0)}, phi_turn{w * phi[1], -(w * phi[0]), T(0.0)};
   for (int i = 0; i < 3; ++i) {
-    out.force[i] = p.k_trans[i] * d[i] + p.c_trans[i] * d_rate[i];
-    out.moment[i] = p.k_rot[i] * phi[i] + p.c_rot[i] * om_rel[i];
+    out.force[i] = p.k_trans[i] * d[i] + p.c_trans[i] * (d_rate[i] - d_turn[i]);
+    out.moment[i] = p.k_rot[i] * phi[i] + p.c_rot[i] * (om_rel[i] - phi_turn[i]);
   }
   const V3<T> f_glob = mul(R2, out.force), m_glob = mul(R2, out.moment);
   // On b: -f, -m at p1. On a: +f at p2 and the moment that balances the pair.

@@ -105,6 +105,7 @@ MultibodyModel build_model(const ModelSource& src, const Operation& op, const Mo
     // Stress-free gap: node 1 of beam j+1 relative to node 2 of beam j, in beam j's frame.
     const V3<double> p2 = add(nodes[j], scale(segs[j].length(), V3<double>{frames[j][0][2], frames[j][1][2], frames[j][2][2]}));
     p.d0 = mul_t(frames[j], sub(nodes[j + 1], p2));
+    if (opt.friction_velocity == FrictionVelocity::Motion) p.spin_reference = op.angular_velocity();
     removed[j] += 0.5 * p.length;
     removed[j + 1] += 0.5 * p.length;
     m.connections.push_back(p);

@@ -36,8 +36,9 @@ BucklingState buckling_at(const Case& c, const LaidComponent& comp, double md, d
   return BucklingState::None;
 }
 
+// top_travel: how far the held top has moved downhole (the first way), m.
 void fill_result(const Case& c, const Operation& op, const StringLayout& layout, const SystemAssembly& sys,
-                 const std::vector<double>& x, EngineResult& res) {
+                 const std::vector<double>& x, double top_travel, EngineResult& res) {
   const MultibodyModel& m = sys.model();
   const int nb = m.beam_count();
   res.profile.extra_columns = {"contact_force_N", "lateral_offset_m", "twist_rad", "stretch_m", "bending_moment_Nm"};
@@ -62,20 +63,20 @@ void fill_result(const Case& c, const Operation& op, const StringLayout& layout,
       p.tension = op.bit_tension();
       p.torque = op.bit_torque();
       const int o = m.offsets[nb - 1];
-      twist = -(x[o + 5] + x[o + 11]);
+      twist = x[5] - (x[o + 5] + x[o + 11]);
     } else {
       const ConnectionLoads<double>& L = sys.connection_loads()[node - 1];
       p.tension = L.force[2];
       p.torque = -L.moment[2];
       bending = std::hypot(L.moment[0], L.moment[1]);
-      twist = -x[m.offsets[node] + 5];
+      twist = x[5] - x[m.offsets[node] + 5];
     }
     const int k = contact_of_node[node];
     if (k >= 0) {
       const ContactResult& cr = sys.contact_results()[k];
       contact = cr.normal_force;
       offset = cr.offset;
-      stretch = cr.md - m.node_md[node];
+      stretch = cr.md - m.node_md[node] - top_travel;
       p.side_force = contact / m.contacts[k].tributary;
     }
     p.buckling = buckling_at(c, layout.at(std::min(p.md, layout.bit_depth)), p.md, p.tension);
@@ -87,6 +88,19 @@ void fill_result(const Case& c, const Operation& op, const StringLayout& layout,
 
 }  // namespace
 
+void set_rigid_motion(const MultibodyModel& m, const std::vector<double>& x, double axial_velocity,
+                      double angular_velocity, std::vector<double>& v) {
+  std::fill(v.begin(), v.end(), 0.0);
+  for (int i = 0; i < m.beam_count(); ++i) {
+    const int o = m.offsets[i];
+    const V3<double> P{x[o], x[o + 1], x[o + 2]};
+    double guess = m.node_md[i];
+    const V3<double> t = i == 0 ? m.top_axis : m.env.well->at(m.env.well->nearest_md(P, guess)).tangent;
+    for (int k = 0; k < 3; ++k) v[o + k] = axial_velocity * t[k];
+    v[o + 5] = angular_velocity;  // body spin rate (the tilts a, b stay small)
+  }
+}
+
 EngineResult run_operation(const Case& c, const Operation& op, const EngineContext& ctx, const RunOptions& opt) {
   if (opt.algorithm != "three-step" && opt.algorithm != "dynamic" && opt.algorithm != "static-newton")
     throw InputError("models.multibody.algorithm: unknown algorithm '" + opt.algorithm + "'");
@@ -95,8 +109,11 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     throw InputError("models.multibody.algorithm: " + opt.algorithm +
                      " is not available (the static chain library is not built)");
 #endif
-  if (opt.model.friction_velocity == FrictionVelocity::Motion)
-    throw InputError("models.multibody.friction_velocity: motion (the paper's first way) is not implemented yet");
+  const bool first_way = opt.model.friction_velocity == FrictionVelocity::Motion;
+  if (first_way && opt.algorithm == "static-newton")
+    throw InputError(
+        "models.multibody.friction_velocity: motion (friction from the beams' own motion) needs an integration "
+        "(three-step or dynamic), not static-newton");
 
   ModelSource src;
   src.kase = &c;
@@ -149,7 +166,7 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     const std::vector<double> zero(model.size(), 0.0);
     sys.evaluate(x.data(), zero.data(), zero.data(), false, 1.0, 0.0, 0.0);
     EngineResult res;
-    fill_result(c, op, src.layout, sys, x, res);
+    fill_result(c, op, src.layout, sys, x, 0.0, res);
     res.converged = sr.converged;
     char buf[200];
     std::snprintf(buf, sizeof buf, "static-newton: %d iterations, residual %.3g N%s", sr.iterations, sr.residual,
@@ -162,18 +179,35 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     res.series.push_back(std::move(hist));
     return res;
   }
-  ParkIntegrator park(sys, *solver, opt.integrator);
+  IntegratorOptions integrator = opt.integrator;
+  if (first_way) {
+    // The paper's first way: the string moves with the operation (the held top is driven
+    // at the axial speed and the rpm) and the friction takes the sliding velocity of each
+    // contact from that motion. Every beam starts moving as the whole string does, along
+    // the hole at its node and spinning at the rpm; the run ends at steady motion.
+    set_rigid_motion(model, x, op.axial_velocity(), op.angular_velocity(), v);
+    sys.set_damping_reference(v);
+    integrator.steady_motion = true;
+  }
+  ParkIntegrator park(sys, *solver, integrator);
   IntegrationReport rep = park.run(x, v, ctx.progress);
   // Final evaluation at the end state for the results.
   sys.evaluate(x.data(), v.data(), park.a().data(), false, 1.0, 0.0, 0.0);
 
   EngineResult res;
-  fill_result(c, op, src.layout, sys, x, res);
+  fill_result(c, op, src.layout, sys, x, first_way ? op.axial_velocity() * rep.time : 0.0, res);
   res.converged = rep.converged;
   char buf[300];
   std::snprintf(buf, sizeof buf, "%s: %ld steps (%ld rejected), %ld Newton iterations, %.4g s simulated%s",
                 opt.algorithm.c_str(), rep.steps, rep.rejected, rep.newton_iterations, rep.time, note.c_str());
-  res.message = rep.converged ? std::string(buf) : rep.message + "; " + buf;
+  std::string text = buf;
+  if (first_way) {
+    char more[200];
+    std::snprintf(more, sizeof more, "; first way: over the last %.3g s the hook load varied by %.3g N, the torque by %.3g N*m",
+                  integrator.steady_window, rep.hook_spread, rep.torque_spread);
+    text += more;
+  }
+  res.message = rep.converged ? text : rep.message + "; " + text;
   Series ke;
   ke.name = "kinetic-energy";
   ke.columns = {"time_s", "kinetic_energy_J", "residual_N"};

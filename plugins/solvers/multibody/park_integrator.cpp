@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace tdsim::multibody {
 
@@ -122,10 +121,34 @@ bool ParkIntegrator::step(double h) {
   return true;
 }
 
+bool ParkIntegrator::steady(double t, IntegrationReport& rep) {
+  const MultibodyModel& m = sys_.model();
+  const auto& R = sys_.top_reaction();
+  const double hook = -(R[0] * m.top_axis[0] + R[1] * m.top_axis[1] + R[2] * m.top_axis[2]);
+  window_.push_back({t, hook, R[5], rep.kinetic_energy});
+  std::size_t first = 0;
+  while (first < window_.size() && window_[first][0] < t - opt_.steady_window) ++first;
+  if (first == 0) return false;  // the history does not span a whole window yet
+  window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(first - 1));
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& w : window_)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], w[k + 1]);
+      hi[k] = std::max(hi[k], w[k + 1]);
+    }
+  rep.hook_spread = hi[0] - lo[0];
+  rep.torque_spread = hi[1] - lo[1];
+  const double floor[3] = {10.0, 1.0, 1.0};
+  for (int k = 0; k < 3; ++k)
+    if (hi[k] - lo[k] > opt_.steady_tolerance * std::max(std::abs(hi[k]), std::abs(lo[k])) + floor[k]) return false;
+  return true;
+}
+
 IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double>& v,
                                       const std::function<void(const std::string&)>& progress) {
   IntegrationReport rep;
   reset(x, v);
+  window_.clear();
   double h = opt_.initial_step;
   int easy = 0;
   using clock = std::chrono::steady_clock;
@@ -136,7 +159,10 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     if (t >= opt_.max_time || rep.steps >= opt_.max_steps) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "did not reach rest within %.4g s of simulated time (kinetic energy %.3g J, residual %.3g N)",
+                    opt_.steady_motion
+                        ? "did not reach steady motion within %.4g s of simulated time (kinetic energy %.3g J, "
+                          "residual %.3g N)"
+                        : "did not reach rest within %.4g s of simulated time (kinetic energy %.3g J, residual %.3g N)",
                     t, rep.kinetic_energy, rep.residual);
       rep.message = buf;
       break;
@@ -165,26 +191,6 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     ++rep.steps;
     rep.newton_iterations += last_iterations_;
     rep.kinetic_energy = sys_.kinetic_energy(vs_[0].data());
-    if (std::getenv("TDSIM_MB_KE") && rep.steps % 100 == 0) {
-      const MultibodyModel& m = sys_.model();
-      // where is the largest out-of-balance: recompute quickly from the residual of the last evaluation
-      const std::vector<double>& Q = sys_.forces();
-      double best = 0; int bb = 0, bk = 0;
-      for (int b = 1; b < m.beam_count(); ++b)
-        for (int k = 0; k < 3; ++k) {
-          const double* v = vs_[0].data() + m.offsets[b];
-          const double f = std::abs(Q[m.offsets[b] + k] + m.external_damping * m.beams[b].mass() * v[k]);
-          if (f > best) { best = f; bb = b; bk = k; }
-        }
-      double vmax = 0; int vb = 0, vk = 0;
-      for (int b = 0; b < m.beam_count(); ++b)
-        for (int k = 0; k < 12; ++k) {
-          const double vv = std::abs(vs_[0][m.offsets[b] + k]) * (k >= 3 && k < 6 ? 0.07 : 1.0);
-          if (vv > vmax) { vmax = vv; vb = b; vk = k; }
-        }
-      std::fprintf(stderr, "KE t=%.2f KE %.3g res %.3g | force imbalance %.3g at beam %d dir %d md %.0f | vmax %.3g beam %d coord %d md %.0f\n", t,
-                   rep.kinetic_energy, rep.residual, best, bb, bk, m.node_md[bb], vmax, vb, vk, m.node_md[vb]);
-    }
     rep.residual = sys_.force_residual(vs_[0].data());
     if (rep.steps % record_every == 0) rep.history.push_back({t, rep.kinetic_energy, rep.residual});
     if (rep.history.size() >= 20000) {  // thin the history, keep it bounded
@@ -200,8 +206,9 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
                     rep.kinetic_energy, rep.residual, hs);
       progress(buf);
     }
-    if (t >= opt_.min_time && rep.kinetic_energy < opt_.kinetic_energy_tolerance &&
-        rep.residual < opt_.residual_tolerance) {
+    if (opt_.steady_motion ? t >= opt_.min_time && steady(t, rep)
+                           : t >= opt_.min_time && rep.kinetic_energy < opt_.kinetic_energy_tolerance &&
+                                 rep.residual < opt_.residual_tolerance) {
       rep.converged = true;
       break;
     }

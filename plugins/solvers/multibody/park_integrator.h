@@ -15,6 +15,7 @@
 // five times smaller than the one before (modified Newton).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +37,13 @@ struct IntegratorOptions {
   long max_steps = 2000000;
   double progress_interval = 0.5;         // s of wall time
   double min_time = 0.0;                  // s: do not stop before
+  // Steady motion instead of rest (the first way of friction: the string slides and turns
+  // with the operation): stop when, over the last steady_window seconds, the top
+  // reactions (hook load, surface torque) and the kinetic energy vary by less than
+  // steady_tolerance of their values (plus 10 N, 1 N*m, 1 J).
+  bool steady_motion = false;
+  double steady_window = 1.0;             // s
+  double steady_tolerance = 1e-3;
 };
 
 struct IntegrationReport {
@@ -46,14 +54,16 @@ struct IntegrationReport {
   long steps = 0, newton_iterations = 0, rejected = 0;
   double kinetic_energy = 0.0, residual = 0.0;
   std::vector<std::vector<double>> history;  // time, kinetic energy, residual
+  double hook_spread = 0.0, torque_spread = 0.0;  // steady motion: variation over the window
 };
 
 class ParkIntegrator {
  public:
   ParkIntegrator(SystemAssembly& system, LinearSolver& solver, const IntegratorOptions& options);
 
-  // Integrates from positions x and velocities v (updated in place) until rest, the time
-  // cap or a failure.
+  // Integrates from positions x and velocities v (updated in place) until rest (or steady
+  // motion), the time cap or a failure. The held coordinates (the top frame) move with
+  // their initial velocities.
   IntegrationReport run(std::vector<double>& x, std::vector<double>& v,
                         const std::function<void(const std::string&)>& progress);
 
@@ -73,6 +83,9 @@ class ParkIntegrator {
   std::vector<double> a_, xhat_, vhat_, x_, v_, rhs_, step_;
   int order_ = 0;  // number of past states available (1..3)
   int last_iterations_ = 0;
+  // Steady motion: whether the window ending now is steady (updates the report's spreads).
+  bool steady(double t, IntegrationReport& rep);
+  std::vector<std::array<double, 4>> window_;  // t, hook load, surface torque, kinetic energy
 };
 
 }  // namespace tdsim::multibody

@@ -148,7 +148,15 @@ void SystemAssembly::evaluate_beams(const double* x, const double* v) {
     own_[i].setZero();
     b.add_own_forces(x + o, v + o, own_[i].data());
     // Artificial external damping, mass proportional.
-    own_[i] -= model_.external_damping * (inertia_[i].mass * Eigen::Map<const Eigen::VectorXd>(v + o, b.size()));
+    own_[i] -= model_.external_damping * (damping_mass(i) * relative_velocity(v, o, b.size()));
+    // Turning at the reference spin, a bent beam keeps its shape in space by node-2
+    // displacements and rotations that turn backwards in its frame at that rate; the
+    // structural damping acts on the modal rates relative to that.
+    if (!damping_reference_.empty()) {
+      const int H = b.mode_count();
+      const Eigen::Map<const Eigen::VectorXd> w(x + o + 6, H);
+      own_[i].segment(6, H) += damping_reference_[o + 5] * (b.damping() * (spin_shift(H) * w));
+    }
     if (i == nb - 1) {  // dead loads at the bit
       double q[12] = {};
       node_generalized<2, double>(x + o, b.length(), b.a_ref(), V3<double>{bf[0], bf[1], bf[2]},
@@ -248,8 +256,9 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     }
     if (!matrix) continue;
     Eigen::MatrixXd& D = diag_[i];
-    D = (alpha_m + beta_v * model_.external_damping) * inertia_[i].mass;
+    D = alpha_m * inertia_[i].mass + beta_v * model_.external_damping * damping_mass(i);
     D.block(6, 6, H, H) += beta_v * b.damping() + beta_x * b.elastic_hessian(x_eval_ + o);
+    if (!damping_reference_.empty()) D.block(6, 6, H, H) -= beta_x * damping_reference_[o + 5] * (b.damping() * spin_shift(H));
     b.add_gravity_stiffness(x_eval_ + o, beta_x, D);
     if (i > 0) {
       D.topLeftCorner(6, 6) -= beta_v * conn_jv_[i - 1].block<6, 6>(12, 12) + beta_x * conn_jx_[i - 1].block<6, 6>(12, 12);
@@ -329,8 +338,8 @@ double SystemAssembly::force_residual(const double* v) const {
   double r = 0.0;
   for (int i = 0; i < model_.beam_count(); ++i) {
     const int o = model_.offsets[i];
-    const Eigen::Map<const Eigen::VectorXd> vi(v + o, model_.beams[i].size());
-    const Eigen::VectorXd damp = model_.external_damping * (inertia_[i].mass * vi);
+    const Eigen::VectorXd damp =
+        model_.external_damping * (damping_mass(i) * relative_velocity(v, o, model_.beams[i].size()));
     if (i > 0) {
       const double f = Eigen::Vector3d(forces_[o] + damp[0], forces_[o + 1] + damp[1], forces_[o + 2] + damp[2]).norm();
       const double mo =

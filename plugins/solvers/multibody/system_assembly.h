@@ -53,6 +53,14 @@ class SystemAssembly {
 
   const std::vector<ConnectionLoads<double>>& connection_loads() const { return conn_; }
   const std::vector<ContactResult>& contact_results() const { return contact_res_; }
+  // The artificial external damping acts on the velocities relative to these (default
+  // zero): the first way of friction moves the whole string with the operation, and the
+  // damping must not resist that motion, only the motion about it. With a reference the
+  // damping acts on the frames only (the frame block of the mass matrix): a bent beam
+  // turning in a curved hole keeps its shape in space by modal coordinates that turn
+  // backwards in its frame, a motion the damping must not resist either (the structural
+  // damping still damps the modes).
+  void set_damping_reference(std::vector<double> v) { damping_reference_ = std::move(v); }
   // Nearest-md guesses of the contacts (kept between evaluations).
   std::vector<double>& contact_md() { return contact_md_; }
 
@@ -87,6 +95,26 @@ class SystemAssembly {
   std::array<double, 6> top_reaction_{};
   std::vector<double> tmp_v_;
   const double* x_eval_ = nullptr;  // positions of the evaluation in progress
+  std::vector<double> damping_reference_;
+  // S with S w = the rate of the node-2 coordinates (w[0..5]) of a shape fixed in space
+  // seen from a frame turning at unit rate about its z (the normal modes are left out).
+  static Eigen::MatrixXd spin_shift(int H) {
+    Eigen::MatrixXd s = Eigen::MatrixXd::Zero(H, H);
+    s(0, 1) = s(3, 4) = 1.0;
+    s(1, 0) = s(4, 3) = -1.0;
+    return s;
+  }
+  Eigen::MatrixXd damping_mass(int beam) const {
+    if (damping_reference_.empty()) return inertia_[beam].mass;
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(inertia_[beam].mass.rows(), inertia_[beam].mass.cols());
+    m.topLeftCorner(6, 6) = inertia_[beam].mass.topLeftCorner(6, 6);
+    return m;
+  }
+  Eigen::VectorXd relative_velocity(const double* v, int offset, int size) const {
+    Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(v + offset, size);
+    if (!damping_reference_.empty()) r -= Eigen::Map<const Eigen::VectorXd>(damping_reference_.data() + offset, size);
+    return r;
+  }
 };
 
 }  // namespace tdsim::multibody

@@ -126,22 +126,50 @@ TEST(MultibodyEngine, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one.series[0].rows.size(), two.series[0].rows.size());
 }
 
-TEST(MultibodyEngine, UnimplementedChoicesAreClearInputErrors) {
+TEST(MultibodyEngine, ImpossibleChoicesAreClearInputErrors) {
   Plugins plugins;
   const Case c = testing::case_from_yaml(kVertical);
-  RunOptions o = quick("dynamic");
-  o.model.friction_velocity = FrictionVelocity::Motion;
+  RunOptions o = quick("static-newton");
+  o.model.friction_velocity = FrictionVelocity::Motion;  // a static solve has no motion
   try {
     run_operation(c, c.operations[0], plugins.context(1), o);
-    FAIL() << "the first way ran";
+    FAIL() << "static-newton ran with friction from the motion";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not implemented"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("friction_velocity"), std::string::npos) << e.what();
   }
   o = quick("magic");
   EXPECT_THROW(run_operation(c, c.operations[0], plugins.context(1), o), InputError);
 }
 
 #ifdef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
+// The paper's two ways of friction on a curved well: from the operation's speed and rpm
+// (second way) and from the beams' own motion, the string driven at the top (first way),
+// which ends at steady motion. They agree once the artificial dampers act on the rates
+// relative to the turning string (a bend fixed in space turns backwards in the spinning
+// frames: without that the connection dampers alone added 5 % of torque on this case).
+// Measured: hook load and torque within 0.1 %.
+TEST(MultibodyEngine, FirstAndSecondWayOfFrictionAgree) {
+  Plugins plugins;
+  Case c = testing::case_from_yaml(kCurved);
+  Operation trip;
+  trip.name = "trip out";
+  trip.type = OperationType::TripOut;
+  trip.speed = 0.3;
+  c.operations.push_back(trip);
+  for (std::size_t k = 0; k < c.operations.size(); ++k) {
+    SCOPED_TRACE(c.operations[k].name);
+    RunOptions second = quick("three-step"), first = quick("three-step");
+    first.model.friction_velocity = FrictionVelocity::Motion;
+    const EngineResult a = run_operation(c, c.operations[k], plugins.context(1), second);
+    const EngineResult b = run_operation(c, c.operations[k], plugins.context(1), first);
+    ASSERT_TRUE(a.converged) << a.message;
+    ASSERT_TRUE(b.converged) << b.message;
+    EXPECT_NE(b.message.find("first way"), std::string::npos) << b.message;
+    EXPECT_NEAR(b.hook_load, a.hook_load, 5e-3 * a.hook_load);
+    EXPECT_NEAR(b.surface_torque, a.surface_torque, 5e-3 * std::abs(a.surface_torque) + 5.0);
+  }
+}
+
 TEST(MultibodyEngine, AllThreeAlgorithmsReachTheSameEquilibrium) {
   Plugins plugins;
   const Case c = testing::case_from_yaml(kCurved);
