@@ -4,8 +4,11 @@
 // long). Targets (DESIGN.md): three-step <= 20 s on 1 thread, 2 threads >= 1.7x faster;
 // dynamic vs three-step: measure the ratio (the dynamic run is capped at
 // TDSIM_BENCH_DYNAMIC_MAX_TIME s of simulated time, default 60: then the ratio is a
-// lower bound, and the counter converged says so).
+// lower bound, and the counter converged says so). static-newton: target <= 2 s (it does
+// not converge on erd-10km yet: converged = 0).
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <cstdlib>
 #include <string>
@@ -15,7 +18,7 @@
 
 namespace {
 
-const char* kAlgorithms[] = {"three-step", "dynamic"};
+const char* kAlgorithms[] = {"three-step", "dynamic", "static-newton"};
 
 tdsim::Case erd10km(const std::string& algorithm) {
   tdsim::Case c = tdsim::load_case(TDSIM_SHARE_DIR "/cases/erd-10km.yaml");
@@ -31,7 +34,7 @@ tdsim::Case erd10km(const std::string& algorithm) {
   return c;
 }
 
-// Args: algorithm (0 three-step, 1 dynamic), operation index, threads.
+// Args: algorithm (0 three-step, 1 dynamic, 2 static-newton), operation index, threads.
 void BM_MultibodyErd10km(benchmark::State& state) {
   const std::string algorithm = kAlgorithms[state.range(0)];
   const tdsim::Case c = erd10km(algorithm);
@@ -51,9 +54,13 @@ void BM_MultibodyErd10km(benchmark::State& state) {
   state.counters["torque_kNm"] = record.result.surface_torque / 1e3;
   const auto& rows = record.result.series.empty() ? std::vector<std::vector<double>>{} : record.result.series[0].rows;
   state.counters["simulated_s"] = rows.empty() ? 0.0 : rows.back()[0];
+  // Peak resident memory of the process so far (the target: <= 500 MB).
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 BENCHMARK(BM_MultibodyErd10km)
-    ->ArgsProduct({{0, 1}, {0, 1, 2}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2}, {1, 2}})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

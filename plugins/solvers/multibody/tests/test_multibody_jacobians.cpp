@@ -50,6 +50,24 @@ Perturbed perturbed_state(const MultibodyModel& m, unsigned seed) {
 
 double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
+// Central differences of the residual with respect to the positions (v and a fixed).
+Eigen::MatrixXd residual_derivative(SystemAssembly& sys, Perturbed& s, double h) {
+  const int n = sys.size();
+  Eigen::MatrixXd fd = Eigen::MatrixXd::Zero(n, n);
+  for (int c = 0; c < n; ++c) {
+    const double z0 = s.x[c];
+    s.x[c] = z0 + h;
+    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), false, 0.0, 0.0, 0.0);
+    const std::vector<double> rp = sys.residual();
+    s.x[c] = z0 - h;
+    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), false, 0.0, 0.0, 0.0);
+    const std::vector<double> rm = sys.residual();
+    s.x[c] = z0;
+    for (int r = 0; r < n; ++r) fd(r, c) = (rp[r] - rm[r]) / (2 * h);
+  }
+  return fd;
+}
+
 TEST(MultibodyJacobians, ConnectionMatchesFiniteDifferences) {
   Plugins plugins;
   ModelOptions opt;
@@ -175,23 +193,30 @@ TEST(MultibodyJacobians, AssembledMatrixIsTheDerivativeOfTheResidual) {
   sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 0.0, 0.0, 1.0);  // K only
   const Eigen::MatrixXd K = testing::dense_matrix(sys);
   const int n = m.size();
-  Eigen::MatrixXd fd = Eigen::MatrixXd::Zero(n, n);
-  for (int c = 0; c < n; ++c) {
-    const double h = 1e-6, z0 = s.x[c];
-    s.x[c] = z0 + h;
-    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), false, 0.0, 0.0, 0.0);
-    const std::vector<double> rp = sys.residual();
-    s.x[c] = z0 - h;
-    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), false, 0.0, 0.0, 0.0);
-    const std::vector<double> rm = sys.residual();
-    s.x[c] = z0;
-    for (int r = 0; r < n; ++r) fd(r, c) = (rp[r] - rm[r]) / (2 * h);
-  }
+  Eigen::MatrixXd fd = residual_derivative(sys, s, 1e-7);
+  // Entry by entry, each scaled by its row's and column's diagonal (sqrt(|K_rr K_cc|)): the
+  // check against the largest entry below (a contact stiffness) would hide a missing term
+  // between a soft coordinate (the spin) and the bending modes. The weight's turning with
+  // the frame is such a term: without it Newton converges only linearly (a correction
+  // halves per iteration) and the time steps stay small. Measured 1.5e-4 (central
+  // differences of a function with contacts); 8e-3 without the gravity stiffness.
+  double worst = 0.0;
+  int worst_r = 0, worst_c = 0;
+  for (int c = 6; c < n; ++c)
+    for (int r = 6; r < n; ++r) {
+      const double scaled = std::abs(K(r, c) - fd(r, c)) / std::sqrt(std::abs(K(r, r) * K(c, c)));
+      if (scaled > worst) {
+        worst = scaled;
+        worst_r = r;
+        worst_c = c;
+      }
+    }
+  EXPECT_LT(worst, 1e-3) << "row " << worst_r << ", column " << worst_c;
   // Held coordinates: not unknowns (identity rows and columns).
   fd.topRows(6).setZero();
   fd.leftCols(6).setZero();
   for (int k = 0; k < 6; ++k) fd(k, k) = 1.0;
-  // The matrix leaves out only the non-stiff gravity term (m g L ~ 1e3 next to 1e8).
+  // Against the largest entry (a contact stiffness); the next test scales entry by entry.
   EXPECT_LT(max_abs(K - fd), 1e-3 * max_abs(K));
   // Block-tridiagonal: nothing outside the pattern.
   for (int c = 0; c < n; ++c)
@@ -202,54 +227,6 @@ TEST(MultibodyJacobians, AssembledMatrixIsTheDerivativeOfTheResidual) {
         EXPECT_LT(std::abs(fd(r, c)), 1e-8 * max_abs(K)) << r << "," << c;
       }
     }
-}
-
-}  // namespace
-}  // namespace tdsim::multibody
-namespace tdsim::multibody {
-namespace {
-
-// Entry by entry, each scaled by its row's and column's diagonal (sqrt(|K_rr K_cc|)):
-// the test above measures the error against the largest entry (a contact stiffness), which
-// would hide a missing term between a soft coordinate (the spin) and the bending modes.
-// The weight's turning with the frame is such a term: without it Newton converges only
-// linearly (a correction halves per iteration) and the time steps stay small.
-TEST(MultibodyJacobians, StiffnessMatrixIsExactEntryByEntry) {
-  Plugins plugins;
-  ModelOptions opt;
-  opt.beams_per_joint = 1;
-  auto t = testing::make_model(kCurvedCase, opt, plugins);
-  const MultibodyModel& m = t->model;
-  SystemAssembly sys(m, 1);
-  Perturbed s = perturbed_state(m, 5);
-  std::fill(s.v.begin(), s.v.end(), 0.0);
-  sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 0.0, 0.0, 1.0);
-  const Eigen::MatrixXd K = testing::dense_matrix(sys);
-  const int n = m.size();
-  double worst = 0.0;
-  int worst_r = 0, worst_c = 0;
-  for (int c = 6; c < n; ++c) {
-    const double h = 1e-7, z0 = s.x[c];
-    s.x[c] = z0 + h;
-    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), false, 0.0, 0.0, 0.0);
-    const std::vector<double> rp = sys.residual();
-    s.x[c] = z0 - h;
-    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), false, 0.0, 0.0, 0.0);
-    const std::vector<double> rm = sys.residual();
-    s.x[c] = z0;
-    for (int r = 6; r < n; ++r) {
-      const double fd = (rp[r] - rm[r]) / (2 * h);
-      const double scaled = std::abs(K(r, c) - fd) / std::sqrt(std::abs(K(r, r) * K(c, c)));
-      if (scaled > worst) {
-        worst = scaled;
-        worst_r = r;
-        worst_c = c;
-      }
-    }
-  }
-  // Measured 1.5e-4 (central differences of a function with contacts); 8e-3 without the
-  // gravity stiffness.
-  EXPECT_LT(worst, 1e-3) << "row " << worst_r << ", column " << worst_c;
 }
 
 }  // namespace
