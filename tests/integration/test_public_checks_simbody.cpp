@@ -15,20 +15,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/result_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using tdsim::testing::read_json;
 
 // Segments per joint for the test runs: fewer bodies keep the tests quick; 0.5 gives
 // segments of about 18 m, still within the tolerances (README.md of the plugin).
 constexpr const char* kBeamsPerJoint = "0.5";
 
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  return json::parse(in);
-}
 
 // Runs `tdsim run CASE --engine simbody --out DIR --quiet`; returns the exit status.
 int run_program(const std::string& case_name, const fs::path& out) {

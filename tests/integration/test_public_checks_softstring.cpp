@@ -17,36 +17,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/result_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using tdsim::testing::read_json;
+using tdsim::testing::slug;
+using tdsim::testing::split_csv_line;
 
 constexpr double kTolerance = 5e-4;         // softstring, hook load and surface torque
 constexpr double kClosedFormTolerance = 5e-3;  // twist and stretch at the bit
 
 const fs::path kChecks = fs::path(TDSIM_TEST_DATA) / "checks";
 
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  return json::parse(in);
-}
 
-// CASE-FORMAT.md: lower-case name, every non-alphanumeric character replaced by '-'.
-std::string slug(const std::string& name) {
-  std::string s;
-  for (unsigned char ch : name) s += std::isalnum(ch) ? static_cast<char>(std::tolower(ch)) : '-';
-  return s;
-}
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  return cells;
-}
 
 // The value of one column in the last row of a CSV with a header line.
 double last_row_value(const fs::path& csv, const std::string& column) {
@@ -56,8 +43,8 @@ double last_row_value(const fs::path& csv, const std::string& column) {
   std::getline(in, header);
   while (std::getline(in, line))
     if (!line.empty() && line != "\r") last = line;
-  const auto names = split(header);
-  const auto values = split(last);
+  const auto names = split_csv_line(header);
+  const auto values = split_csv_line(last);
   for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
     if (names[i] == column) return std::stod(values[i]);
   throw std::runtime_error(csv.string() + ": no column " + column);

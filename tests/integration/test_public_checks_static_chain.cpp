@@ -16,10 +16,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/result_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using tdsim::testing::read_csv;
+using tdsim::testing::read_json;
+using tdsim::testing::slug;
+using tdsim::testing::Table;
 
 constexpr double kHookTolerance = 5e-3;
 constexpr double kTorqueTolerance = 1e-2;
@@ -27,49 +33,12 @@ constexpr double kClosedFormTolerance = 1e-2;
 
 const fs::path kChecks = fs::path(TDSIM_TEST_DATA) / "checks";
 
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  return json::parse(in);
-}
 
 // CASE-FORMAT.md: lower-case name, every non-alphanumeric character replaced by '-'.
-std::string slug(const std::string& name) {
-  std::string s;
-  for (unsigned char ch : name) s += std::isalnum(ch) ? static_cast<char>(std::tolower(ch)) : '-';
-  return s;
-}
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  return cells;
-}
 
 // Header and rows of a CSV.
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t column(const std::string& name) const {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == name) return i;
-    throw std::runtime_error("no column " + name);
-  }
-};
 
-Table read_csv(const fs::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw std::runtime_error("cannot read " + csv.string());
-  Table t;
-  std::string line;
-  std::getline(in, line);
-  t.columns = split(line);
-  while (std::getline(in, line))
-    if (!line.empty() && line != "\r") t.rows.push_back(split(line));
-  return t;
-}
 
 fs::path run_case(const std::string& name) {
   const fs::path out = fs::path(TDSIM_TEST_BINARY_DIR) / "public-checks-static-chain" / name;

@@ -20,18 +20,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/result_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using tdsim::testing::read_json;
+using tdsim::testing::slug;
 
 constexpr const char* kBeamsPerJoint = "0.5";
 
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  return json::parse(in);
-}
 
 int run_both(const std::string& case_name, const fs::path& out) {
   fs::remove_all(out);
@@ -45,11 +44,6 @@ int run_both(const std::string& case_name, const fs::path& out) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string slug(const std::string& operation) {
-  std::string s;
-  for (char ch : operation) s += std::isalnum(static_cast<unsigned char>(ch)) ? char(std::tolower(ch)) : '-';
-  return s;
-}
 
 struct Profile {
   std::vector<double> md, tension, torque;
