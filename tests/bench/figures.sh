@@ -9,7 +9,7 @@
 #  - Figure 9, soft string against multibody tension and torque along md on the whole
 #    erd-10km (all its operations; `tdsim run --plot` draws the profiles);
 #  - the summaries (JSON) the README's tables are taken from.
-# Usage: tests/bench/figures.sh [BUILD_DIR] [OUT]. Takes about 20 minutes on 2 cores.
+# Usage: tests/bench/figures.sh [BUILD_DIR] [OUT]. Takes about 25 minutes on 2 cores.
 set -euo pipefail
 build="${1:-build}"
 out="${2:-docs/figures}"
@@ -50,7 +50,9 @@ plot "$out/data/erd-3000m-kinetic-energy-three-step.csv" using 1:2 skip 1 with l
      "$out/data/erd-3000m-kinetic-energy-dynamic.csv" using 1:2 skip 1 with lines lw 2 title "dynamic (from the unloaded string)"
 EOF
 
-# Figure 9: the whole case, soft string and multibody overlaid.
+# Figure 9: the whole case, soft string and multibody overlaid (FIGURES_SKIP_FULL=1 skips
+# it: about 15 minutes on 2 cores).
+if [ "${FIGURES_SKIP_FULL:-0}" = 1 ]; then echo "figures written to $out"; exit 0; fi
 "$tdsim" run "$here/share/cases/erd-10km.yaml" --quiet --out "$work/erd-10km" --plot || true
 cp "$work/erd-10km/rotary-drilling.png" "$out/erd-10km-rotary-drilling-profiles.png"
 cp "$work/erd-10km/rotary-drilling.multibody.kinetic-energy.png" "$out/erd-10km-rotary-drilling-kinetic-energy-three-step.png"
