@@ -45,7 +45,7 @@ set logscale y
 set grid
 set xlabel "simulated time (s)"
 set ylabel "kinetic energy (J)"
-set title "multibody, erd-10km first 3000 m, rotary drilling: kinetic energy with (three-step) and without (dynamic) the static start"
+set title "multibody, first 3000 m of erd-10km, rotary drilling"
 plot "$out/data/erd-3000m-kinetic-energy-three-step.csv" using 1:2 skip 1 with lines lw 2 title "three-step (static start)", \
      "$out/data/erd-3000m-kinetic-energy-dynamic.csv" using 1:2 skip 1 with lines lw 2 title "dynamic (from the unloaded string)"
 EOF
