@@ -9,10 +9,12 @@
 // method needs three past states): one step of implicit Euler (x^ = x_n, beta = h), one of
 // BDF2 (x^ = (4 x_n - x_{n-1}) / 3, beta = 2 h / 3), then Park; the same restart after
 // every change of the step size. Step control: a Newton failure (no convergence,
-// non-finite values, a singular matrix) retries the step with h / 4; after a run of easy
-// steps (5 in a row with <= 4 iterations) h doubles up to h_max. The Newton matrix is
+// non-finite values, a singular matrix) retries the step with h / 2; after a run of easy
+// steps (3 in a row with <= 4 iterations) h doubles up to h_max. The Newton matrix is
 // refreshed at the first iteration of a step and whenever a correction is not at least
-// five times smaller than the one before (modified Newton).
+// five times smaller than the one before (modified Newton); a correction that raises the
+// residual norm is halved, up to four times (a contact at first touch would otherwise make
+// Newton jump between its two sides).
 #pragma once
 
 #include <array>
