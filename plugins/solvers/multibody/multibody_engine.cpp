@@ -62,7 +62,8 @@ const tdsim_param_spec kParams[] = {
      "fixed-interface normal modes per beam beyond the 6 constraint modes"},
     {"linear_solver", TDSIM_PARAM_TEXT, "", 0, 0, 0, "klu", nullptr, "linear-solver plugin for the Newton matrix"},
     {"friction_velocity", TDSIM_PARAM_CHOICE, "", 0, 0, 0, "operation", "operation|motion",
-     "sliding velocity from the operation (paper's second way) or the beams' motion (first way, not yet)"},
+     "sliding velocity from the operation (paper's second way) or the beams' motion (first way: the string driven "
+     "at the top, run to steady motion)"},
     {"lateral_friction", TDSIM_PARAM_BOOL, "", 0, 0, 1, nullptr, nullptr,
      "the circumferential friction also pushes the string sideways (off: it only makes torque, as in soft string)"},
     number("external_damping", "", -1.0, -1.0, 1e4,
