@@ -1,6 +1,6 @@
 // The engine end to end on small cases (run_operation, as the plugin runs it): closed
 // forms on a vertical string, independence of the linear solver and of the thread count,
-// the algorithms agreeing, clear errors for what is not implemented.
+// the algorithms and the two ways of friction agreeing, clear errors for impossible choices.
 #include <gtest/gtest.h>
 
 #include <cmath>
