@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/program_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,38 +30,14 @@ const std::string kSWell = std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml";
 const std::string kHorizontal = std::string(TDSIM_TEST_DATA) + "/checks/horizontal-buckling.yaml";  // no casing, TD 4000
 const std::string kHeader = "bit_depth_m,type,friction,hook_load_N,surface_torque_Nm";
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using Outcome = tdsim::testing::ProgramRun;
+using tdsim::testing::read_file;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& f) { return read_file(f); }
 
-fs::path scratch(const std::string& name) {
-  // One folder per process: ctest runs the tests of this file in parallel processes.
-  const fs::path d = fs::temp_directory_path() / ("tdsim-test-broomstick-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return tdsim::testing::process_scratch_dir("broomstick", name); }
 
-Outcome tdsim(const std::vector<std::string>& args, const fs::path& dir) {
-  std::ostringstream cmd;  // a stream: GCC 12 warns (-Wrestrict, false positive) on "'" + string
-  cmd << "'" << TDSIM_PROGRAM << "'";
-  for (const auto& a : args) cmd << " '" << a << "'";
-  cmd << " >'" << (dir / "stdout.txt").string() << "' 2>'" << (dir / "stderr.txt").string() << "'";
-  const int raw = std::system(cmd.str().c_str());
-  Outcome o;
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  o.out = slurp(dir / "stdout.txt");
-  o.err = slurp(dir / "stderr.txt");
-  return o;
-}
+Outcome tdsim(const std::vector<std::string>& args, const fs::path& dir) { return tdsim::testing::run_tdsim(args, dir); }
 
 struct Row {
   double depth = 0.0;

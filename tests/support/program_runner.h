@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace tdsim::testing {
 
@@ -35,6 +37,22 @@ inline ProgramRun run_tdsim(const std::string& args, const std::filesystem::path
   r.out = read_file(out);
   r.err = read_file(err);
   return r;
+}
+
+// Runs TDSIM_PROGRAM with these arguments, each passed as one word (single-quoted).
+inline ProgramRun run_tdsim(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  std::ostringstream words;  // a stream: GCC 12 warns (-Wrestrict, a false positive) on "'" + string
+  for (const auto& a : args) words << " '" << a << "'";
+  return run_tdsim(words.str(), scratch);
+}
+
+// A fresh folder per test process (ctest runs the tests of one file in parallel
+// processes): <temp>/tdsim-test-<group>-<pid>/<name>.
+inline std::filesystem::path process_scratch_dir(const std::string& group, const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("tdsim-test-" + group + "-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
 }
 
 // A fresh folder under the test binary dir.
