@@ -12,6 +12,42 @@ double norm2(const std::vector<double>& r) {
   for (double v : r) s += v * v;
   return std::sqrt(s);
 }
+
+// Node 2 of beam b in global coordinates: r + A(angles) (w[0..2] + L e_z).
+// Node 2 of beam b relative to its frame origin, global: A(angles) (w[0..2] + L e_z).
+V3<double> node2_offset(const FlexibleBeam& beam, const double* q) {
+  return mul(beam.orientation(q), V3<double>{q[6], q[7], q[8] + beam.length()});
+}
+
+// x_new = x + alpha dx, with every beam's node 2 moved along the straight line of the
+// linearised step instead of the arc the frame's rotation swings it on. The connection
+// below node 2 and the contacts are stiff (1e9 N/m and more): the arc's second-order
+// shortening L theta^2 / 2 of a few micrometres would load them by kilonewtons the Newton
+// step never predicted, and the line search would cut the step to a percent of its length.
+void consistent_update(const MultibodyModel& m, const std::vector<double>& x, const std::vector<double>& dx,
+                       double alpha, std::vector<double>& out) {
+  const int n = static_cast<int>(x.size());
+  for (int i = 0; i < n; ++i) out[i] = x[i] + alpha * dx[i];
+  const double h = 1e-4;  // central differences: error h^2 |d theta|^2, far below the step's own
+  for (int b = 0; b < m.beam_count(); ++b) {
+    const FlexibleBeam& beam = m.beams[b];
+    const int o = m.offsets[b];
+    double qp[12], qm[12];
+    for (int k = 0; k < 12; ++k) {
+      qp[k] = x[o + k] + h * dx[o + k];
+      qm[k] = x[o + k] - h * dx[o + k];
+    }
+    const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, qp), node2_offset(beam, qm)));
+    // New offset of node 2 from the new frame origin: the old offset plus its linear change.
+    const V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
+    double* q = out.data() + o;
+    const M3<double> A = beam.orientation(q);
+    const V3<double> u = mul_t(A, target);
+    q[6] = u[0];
+    q[7] = u[1];
+    q[8] = u[2] - beam.length();
+  }
+}
 }  // namespace
 
 StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::vector<double>& x,
@@ -25,16 +61,19 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
     rep.message = "linear solver cannot analyse the pattern: " + solver.last_error();
     return rep;
   }
-  // Pseudo-transient continuation (Kelley and Keyes): (K + lambda M) dx = -R, every step
-  // taken (an implicit-Euler step of the overdamped motion M x' = Q with the pseudo time
-  // step 1 / lambda), lambda following the residual (switched evolution relaxation:
-  // lambda_{k+1} = lambda_k |R_k| / |R_{k-1}|), so that it vanishes as R does and the
-  // last iterations are plain Newton. A step that would move a node more than
-  // max_translation is refused and lambda raised.
-  double lambda = opt.initial_lambda, previous_norm = 0.0;
+  // Pseudo-transient continuation (Kelley and Keyes) globalised by a line search:
+  // (K + lambda M) dx = -R (an implicit-Euler step of the overdamped motion M x' = Q with
+  // the pseudo time step 1 / lambda), then x + alpha dx with alpha halved until |R|
+  // decreases (Armijo). lambda shrinks after every full step, stays after a cut one and
+  // grows tenfold when no cut decreases |R|, so far from equilibrium the steps follow the
+  // overdamped motion and near it they are plain Newton (lambda below lambda_floor is 0). A step that would move a frame origin more
+  // than max_translation is shortened first: where contacts open and close a long step
+  // throws nodes through the wall.
+  double lambda = opt.initial_lambda;
   for (int it = 0; it < opt.max_iterations; ++it) {
+    if (lambda < opt.lambda_floor) lambda = 0.0;
     sys.evaluate(x.data(), zero.data(), zero.data(), true, lambda, 0.0, 1.0);
-    rep.residual = sys.force_residual(zero.data());
+    rep.residual = static_residual(sys);
     rep.iterations = it;
     rep.history.push_back({static_cast<double>(it), 0.0, rep.residual});
     if (!std::isfinite(rep.residual)) break;
@@ -43,16 +82,6 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
       return rep;
     }
     const double r0 = norm2(sys.residual());
-    if (previous_norm > 0.0 && r0 > opt.growth_limit * previous_norm) {
-      // The last step made things much worse (a contact set changed, a soft mode ran
-      // away): take it back and go on with a shorter pseudo time step.
-      x.swap(trial);
-      lambda = std::max(4.0 * lambda, opt.initial_lambda);
-      previous_norm = 0.0;
-      continue;
-    }
-    if (previous_norm > 0.0) lambda = std::max(lambda * opt.lambda_decrease * std::min(1.0, r0 / previous_norm), 0.0);
-    if (lambda < opt.lambda_floor) lambda = 0.0;
     for (int i = 0; i < n; ++i) dx[i] = -sys.residual()[i];
     if (!solver.factor(sys.values().data()) || !solver.solve(dx.data())) {
       lambda = std::max(10.0 * lambda, opt.initial_lambda);
@@ -60,21 +89,55 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
     }
     double tmax = 0.0;
     for (int b = 0; b < m.beam_count(); ++b)
-      for (int k : {0, 1, 2, 6, 7, 8}) tmax = std::max(tmax, std::abs(dx[m.offsets[b] + k]));
-    if (tmax > opt.max_translation || !std::isfinite(tmax)) {
-      lambda = std::max(4.0 * lambda, opt.initial_lambda);
-      previous_norm = 0.0;
+      for (int k = 0; k < 3; ++k) tmax = std::max(tmax, std::abs(dx[m.offsets[b] + k]));
+    if (!std::isfinite(tmax)) {
+      lambda = std::max(10.0 * lambda, opt.initial_lambda);
       continue;
     }
-    trial = x;  // kept to take the step back
-    for (int i = 0; i < n; ++i) x[i] += dx[i];
-    previous_norm = r0;
+    double alpha = 1.0;
+    if (tmax > opt.max_translation) {
+      alpha = opt.max_translation / tmax;
+      lambda = std::max(2.0 * lambda, 1.0);
+    }
+    const double alpha_full = alpha;
+    bool decreased = false;
+    for (int cut = 0; cut <= opt.max_step_cuts; ++cut) {
+      consistent_update(m, x, dx, alpha, trial);
+      sys.evaluate(trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
+      const double r1 = norm2(sys.residual());
+      if (std::isfinite(r1) && r1 <= (1.0 - 1e-4 * alpha) * r0) {
+        decreased = true;
+        break;
+      }
+      alpha *= 0.5;
+    }
+    if (!decreased) {  // no decrease along this direction: a shorter pseudo time step
+      lambda = std::max(10.0 * lambda, 1.0);
+      continue;
+    }
+    x.swap(trial);
+    // A full step: towards plain Newton. A cut one: lambda kept (the line search has
+    // already shortened the step; raising lambda as well only slowed the erd-10km runs).
+    if (!(alpha < alpha_full)) lambda *= opt.lambda_decrease;
   }
   char buf[160];
   std::snprintf(buf, sizeof buf, "static Newton did not converge in %d iterations (residual %.3g N)",
                 opt.max_iterations, rep.residual);
   rep.message = buf;
   return rep;
+}
+
+double static_residual(const SystemAssembly& sys) {
+  const MultibodyModel& m = sys.model();
+  const std::vector<double>& q = sys.forces();
+  double r = sys.force_residual(std::vector<double>(sys.size(), 0.0).data());
+  for (int b = 0; b < m.beam_count(); ++b) {
+    const int o = m.offsets[b] + 6;  // node 2: force, then moment
+    const double L = m.beams[b].length();
+    r = std::max({r, std::sqrt(q[o] * q[o] + q[o + 1] * q[o + 1] + q[o + 2] * q[o + 2]),
+                  std::sqrt(q[o + 3] * q[o + 3] + q[o + 4] * q[o + 4] + q[o + 5] * q[o + 5]) / L});
+  }
+  return r;
 }
 
 }  // namespace tdsim::multibody

@@ -1,8 +1,11 @@
 // The equilibrium of the same model solved directly: Newton on the static residual
 // R(x) = -Q(x, v = 0) with the stiffness matrix K = -dQ/dx (the Park Jacobian without its
-// damping), from the three-step (or plain) start: damped by lambda M (lambda adapted to
-// the decrease of |R|) and limited in step length, because where contacts open and close a
-// full Newton step can throw a node through the wall.
+// damping), from the three-step (or plain) start: damped by lambda M (pseudo-transient
+// continuation), globalised by a line search on |R|, limited in step length (where
+// contacts open and close a full Newton step can throw a node through the wall), and with
+// every node 2 moved along the linearised step rather than on the arc of its frame's
+// rotation (consistent_update in the source: the stiff connections would otherwise see
+// the arc's second-order shortening as kilonewtons of force no step predicted).
 #pragma once
 
 #include <string>
@@ -14,14 +17,14 @@
 namespace tdsim::multibody {
 
 struct StaticNewtonOptions {
-  int max_iterations = 1000;
-  double residual_tolerance = 1.0;  // N (force_residual)
-  double max_translation = 0.01;    // m per iteration, step limit of any frame or node
-  double initial_lambda = 1e3;      // 1/s2: weight of the mass matrix in the first steps
-  double lambda_decrease = 0.5;     // lambda shrinks by this (times the residual ratio) per step
-  double growth_limit = 1e6;        // a step that multiplies |R| by more is taken back
+  int max_iterations = 300;
+  double residual_tolerance = 1.0;  // N (static_residual)
+  double max_translation = 0.01;    // m per iteration, step limit of any frame origin
+  double initial_lambda = 1e2;      // 1/s2: weight of the mass matrix in the first steps
+  double lambda_decrease = 0.1;     // lambda shrinks by this after a full step
   double lambda_floor = 1.0;        // 1/s2: below it lambda is 0 (plain Newton)
-  // (max_iterations counts refused steps too)
+  int max_step_cuts = 12;           // halvings of the step in the line search
+  // (max_iterations counts the factorisations, refused steps too)
 };
 
 struct StaticNewtonReport {
@@ -31,6 +34,10 @@ struct StaticNewtonReport {
   std::string message;
   std::vector<std::vector<double>> history;  // iteration, 0, residual
 };
+
+// The out-of-balance of a static state: SystemAssembly::force_residual (the frames) and
+// the same on the node-2 coordinates (force, moment / beam length), N.
+double static_residual(const SystemAssembly& sys);
 
 StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::vector<double>& x,
                                 const StaticNewtonOptions& options);

@@ -1,5 +1,7 @@
 #include "static_start.h"
 
+#include "connection_element.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -53,6 +55,7 @@ void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std
   const int nb = m.beam_count();
   double s = m.node_md[0];
   V3<double> P{x[0], x[1], x[2]};
+  double spin = 0.0;  // of frame i, set by the connection above it
   for (int i = 0; i < nb; ++i) {
     const FlexibleBeam& b = m.beams[i];
     double* q = x.data() + m.offsets[i];
@@ -60,7 +63,7 @@ void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std
     if (i > 0) {  // the held top keeps its frame
       for (int k = 0; k < 3; ++k) q[k] = P[k];
       tilt_to(b.a_ref(), wp_i.tangent, q);
-      q[5] = -st.twist[i];
+      q[5] = spin;
     }
     const M3<double> A = b.orientation(q);
     const double L = b.length();
@@ -72,6 +75,15 @@ void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std
     const double share = (L - removed) / L;
     const V3<double> d0 = i + 1 < nb ? m.connections[i].d0 : V3<double>{0.0, 0.0, 0.0};
     q[6 + 5] = -st.torque[i] / b.stiffness()(5, 5);
+    // The connection below carries the force and torque between beams i and i + 1 too:
+    // it is stretched by T / k_axial (node 2 stops that short of the next frame) and
+    // twisted by M / k_torsion. Without this the start's connections carry nothing and
+    // every beam's axial and torsional modes are out of balance by the full T and M.
+    const bool has_next = i + 1 < nb;
+    const ConnectionParameters* conn = has_next ? &m.connections[i] : nullptr;
+    const double t_conn = has_next ? 0.5 * (st.tension[i] + st.tension[i + 1]) : 0.0;
+    const double m_conn = has_next ? 0.5 * (st.torque[i] + st.torque[i + 1]) : 0.0;
+    const V3<double> gap = has_next ? add(d0, V3<double>{0.0, 0.0, t_conn / conn->k_trans[2]}) : d0;
     double sn = m.node_md[i + 1] + st.stretch[i + 1];
     V3<double> W{};
     for (int it = 0; it < 6; ++it) {
@@ -80,7 +92,8 @@ void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std
       const V3<double> tau = mul_t(A, wp.tangent);  // the next tangent in this frame
       q[6 + 3] = -share * tau[1];
       q[6 + 4] = share * tau[0];
-      const V3<double> p2 = sub(W, mul(A, d0));
+      const M3<double> R2 = mul(A, cayley(V3<double>{q[9], q[10], q[11]}));
+      const V3<double> p2 = sub(W, mul(R2, gap));
       const V3<double> u = mul_t(A, sub(p2, P));
       q[6 + 0] = u[0];
       q[6 + 1] = u[1];
@@ -88,6 +101,22 @@ void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std
       const double error = st.tension[i] - b.axial_force(q);
       sn += error / k_a;
       if (std::abs(error) < 1e-3) break;
+    }
+    if (has_next) {
+      // The next frame's spin: this frame's, plus the beam's elastic twist, plus the
+      // connection's twist under m_conn, found on the connection element itself (two
+      // corrections: the moment is linear in the spin for the small tilts of the frames).
+      const FlexibleBeam& nb_beam = m.beams[i + 1];
+      std::array<double, 6> xb{W[0], W[1], W[2], 0.0, 0.0, q[5] + q[11]};
+      tilt_to(nb_beam.a_ref(), m.env.well->at(sn).tangent, xb.data());
+      const std::array<double, 12> va{};
+      const std::array<double, 6> vb{};
+      for (int it = 0; it < 3; ++it) {
+        const ConnectionLoads<double> lo =
+            connection_loads(*conn, b.a_ref(), L, nb_beam.a_ref(), q, va.data(), xb.data(), vb.data());
+        xb[5] += (-m_conn - lo.moment[2]) / conn->k_rot[2];
+      }
+      spin = xb[5];
     }
     P = W;
     s = sn;
