@@ -30,7 +30,7 @@ namespace tdsim::multibody {
 struct IntegratorOptions {
   double initial_step = 1e-3;    // s
   double min_step = 1e-7;        // s
-  double max_step = 0.02;        // s
+  double max_step = 0.2;         // s
   double newton_tolerance = 1e-8;  // m (or rad): largest position correction at convergence
   int max_newton_iterations = 10;
   double kinetic_energy_tolerance = 1.0;  // J

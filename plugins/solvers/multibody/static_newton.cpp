@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "consistent_update.h"
+
 namespace tdsim::multibody {
 
 namespace {
@@ -11,42 +13,6 @@ double norm2(const std::vector<double>& r) {
   double s = 0.0;
   for (double v : r) s += v * v;
   return std::sqrt(s);
-}
-
-// Node 2 of beam b in global coordinates: r + A(angles) (w[0..2] + L e_z).
-// Node 2 of beam b relative to its frame origin, global: A(angles) (w[0..2] + L e_z).
-V3<double> node2_offset(const FlexibleBeam& beam, const double* q) {
-  return mul(beam.orientation(q), V3<double>{q[6], q[7], q[8] + beam.length()});
-}
-
-// x_new = x + alpha dx, with every beam's node 2 moved along the straight line of the
-// linearised step instead of the arc the frame's rotation swings it on. The connection
-// below node 2 and the contacts are stiff (1e9 N/m and more): the arc's second-order
-// shortening L theta^2 / 2 of a few micrometres would load them by kilonewtons the Newton
-// step never predicted, and the line search would cut the step to a percent of its length.
-void consistent_update(const MultibodyModel& m, const std::vector<double>& x, const std::vector<double>& dx,
-                       double alpha, std::vector<double>& out) {
-  const int n = static_cast<int>(x.size());
-  for (int i = 0; i < n; ++i) out[i] = x[i] + alpha * dx[i];
-  const double h = 1e-4;  // central differences: error h^2 |d theta|^2, far below the step's own
-  for (int b = 0; b < m.beam_count(); ++b) {
-    const FlexibleBeam& beam = m.beams[b];
-    const int o = m.offsets[b];
-    double qp[12], qm[12];
-    for (int k = 0; k < 12; ++k) {
-      qp[k] = x[o + k] + h * dx[o + k];
-      qm[k] = x[o + k] - h * dx[o + k];
-    }
-    const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, qp), node2_offset(beam, qm)));
-    // New offset of node 2 from the new frame origin: the old offset plus its linear change.
-    const V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
-    double* q = out.data() + o;
-    const M3<double> A = beam.orientation(q);
-    const V3<double> u = mul_t(A, target);
-    q[6] = u[0];
-    q[7] = u[1];
-    q[8] = u[2] - beam.length();
-  }
 }
 }  // namespace
 
