@@ -34,6 +34,7 @@ if(TDSIM_BUILD_TESTS)
       tests/test_multibody_jacobians.cpp
       tests/test_multibody_beam.cpp
       tests/test_multibody_engine.cpp
+      tests/test_multibody_consistent_update.cpp
       tests/multibody_test_support.cpp
     LIBRARIES tdsim_multibody_model)
 endif()

@@ -1,5 +1,8 @@
 #include "consistent_update.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace tdsim::multibody {
 
 namespace {
@@ -7,16 +10,86 @@ namespace {
 V3<double> node2_offset(const FlexibleBeam& beam, const double* q) {
   return mul(beam.orientation(q), V3<double>{q[6], q[7], q[8] + beam.length()});
 }
+
+V3<double> node_position(const MultibodyModel& m, const std::vector<double>& x, int node) {
+  if (node < m.beam_count()) {
+    const int o = m.offsets[node];
+    return {x[o], x[o + 1], x[o + 2]};
+  }
+  const int o = m.offsets[node - 1];
+  return add(V3<double>{x[o], x[o + 1], x[o + 2]}, node2_offset(m.beams[node - 1], x.data() + o));
+}
+
+// The connection's rotation below beam b: vee(R2^T A_next - ...) / 2 with R2 = A_b cayley(w[3..5]).
+V3<double> connection_rotation(const MultibodyModel& m, const double* qa, const double* qb, int b) {
+  const M3<double> r2 = mul(m.beams[b].orientation(qa), cayley(V3<double>{qa[9], qa[10], qa[11]}));
+  return rotation_vector_small(mul_tn(r2, m.beams[b + 1].orientation(qb)));
+}
+
+M3<double> transposed(const M3<double>& a) {
+  M3<double> t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t[i][j] = a[j][i];
+  return t;
+}
+
+// The rotation R with rotation_vector_small(R) = v: sin(angle) * axis = v.
+M3<double> rotation_with_small_vector(const V3<double>& v) {
+  const double s = std::min(norm3(v), 1.0);
+  M3<double> r{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+  if (!(s > 0.0)) return r;
+  const V3<double> a = scale(1.0 / norm3(v), v);
+  const double c = 1.0 - std::sqrt(1.0 - s * s);
+  const M3<double> k{{{0.0, -a[2], a[1]}, {a[2], 0.0, -a[0]}, {-a[1], a[0], 0.0}}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[i][j] += s * k[i][j] + c * (a[i] * a[j] - (i == j ? 1.0 : 0.0));
+  return r;
+}
+
+// The Cayley vector p of R (cayley(p) = R): p = 2 tan(angle / 2) axis.
+V3<double> cayley_vector(const M3<double>& r) {
+  const V3<double> v = rotation_vector_small(r);
+  const double s = norm3(v), c = 0.5 * (r[0][0] + r[1][1] + r[2][2] - 1.0);
+  if (!(s > 0.0)) return {0.0, 0.0, 0.0};
+  const double angle = std::atan2(s, c);
+  return scale(2.0 * std::tan(0.5 * angle) / s, v);
+}
+
+// The part of v normal to the unit vector t.
+V3<double> normal_part(const V3<double>& v, const V3<double>& t) { return sub(v, scale(dot(v, t), t)); }
 }  // namespace
 
-void consistent_update(const MultibodyModel& m, const std::vector<double>& x, const std::vector<double>& dx,
-                       double alpha, std::vector<double>& out) {
+void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& contacts,
+                       const std::vector<double>& x, const std::vector<double>& dx, double alpha,
+                       std::vector<double>& out) {
   const int n = static_cast<int>(x.size());
+  const int nb = m.beam_count();
   for (int i = 0; i < n; ++i) out[i] = x[i] + alpha * dx[i];
-  // The linear change of the offset by central differences: the error h^2 |d theta|^2 is
-  // far below the step's own second order.
+  // Nodes on the wall: the shift that takes the linear position back to the linear
+  // distance from the centreline (a second-order correction normal to the hole axis).
+  std::vector<V3<double>> shift(nb + 1, V3<double>{0.0, 0.0, 0.0});
+  for (const WallContact& c : contacts) {
+    // The held top never touches; the bit (node 2 of the last beam) keeps its linear step.
+    if (c.node <= 0 || c.node >= nb) continue;
+    const WellPoint wp = m.env.well->at(c.md);
+    const V3<double> old_position = node_position(m, x, c.node);
+    const V3<double> before = normal_part(sub(old_position, wp.position), wp.tangent);
+    const double r = norm3(before);
+    if (!(r > 1e-9)) continue;
+    const int o = m.offsets[c.node];
+    const V3<double> moved{out[o], out[o + 1], out[o + 2]};
+    const V3<double> after = normal_part(sub(moved, wp.position), wp.tangent);
+    const double r_after = norm3(after);
+    if (!(r_after > 1e-9)) continue;
+    const double r_target = r + dot(sub(moved, old_position), scale(1.0 / r, before));
+    shift[c.node] = scale(r_target / r_after - 1.0, after);
+    for (int k = 0; k < 3; ++k) out[o + k] += shift[c.node][k];
+  }
+  // Node 2 of every beam: the old offset plus its linear change (by central differences:
+  // the error h^2 |d theta|^2 is far below the step's own second order), plus the shift
+  // of the next node less that of its own frame origin.
   const double h = 1e-4;
-  for (int b = 0; b < m.beam_count(); ++b) {
+  for (int b = 0; b < nb; ++b) {
     const FlexibleBeam& beam = m.beams[b];
     const int o = m.offsets[b];
     double qp[12], qm[12];  // every beam has at least the 12 coordinates r, angles, w[0..5]
@@ -25,12 +98,33 @@ void consistent_update(const MultibodyModel& m, const std::vector<double>& x, co
       qm[k] = x[o + k] - h * dx[o + k];
     }
     const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, qp), node2_offset(beam, qm)));
-    const V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
+    V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
+    target = add(target, sub(shift[b + 1], shift[b]));
     double* q = out.data() + o;
     const V3<double> u = mul_t(beam.orientation(q), target);
     q[6] = u[0];
     q[7] = u[1];
     q[8] = u[2] - beam.length();
+  }
+  // Node 2's elastic rotation w[3..5] of every beam with a connection below it: whatever
+  // gives the connection its old rotation plus the linear change.
+  for (int b = 0; b + 1 < nb; ++b) {
+    const int oa = m.offsets[b], ob = m.offsets[b + 1];
+    double ap[12], am[12], bp[6], bm[6];
+    for (int k = 0; k < 12; ++k) {
+      ap[k] = x[oa + k] + h * dx[oa + k];
+      am[k] = x[oa + k] - h * dx[oa + k];
+    }
+    for (int k = 0; k < 6; ++k) {
+      bp[k] = x[ob + k] + h * dx[ob + k];
+      bm[k] = x[ob + k] - h * dx[ob + k];
+    }
+    const V3<double> rate = scale(0.5 / h, sub(connection_rotation(m, ap, bp, b), connection_rotation(m, am, bm, b)));
+    const V3<double> target = add(connection_rotation(m, x.data() + oa, x.data() + ob, b), scale(alpha, rate));
+    // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
+    const M3<double> r2 = mul(m.beams[b + 1].orientation(out.data() + ob), transposed(rotation_with_small_vector(target)));
+    const V3<double> p = cayley_vector(mul_tn(m.beams[b].orientation(out.data() + oa), r2));
+    for (int k = 0; k < 3; ++k) out[oa + 9 + k] = p[k];
   }
 }
 

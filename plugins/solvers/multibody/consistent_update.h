@@ -1,13 +1,20 @@
-// A Newton step taken so that every beam's node 2 moves along the straight line of the
-// linearised step instead of the arc its frame's rotation swings it on.
+// A Newton step taken so that the stiff elements see only what the linearisation
+// predicted of them: every beam's node 2 moves along the straight line of the linearised
+// step instead of the arc its frame's rotation swings it on, and a node pressed on the
+// wall slides around the wall instead of along its tangent.
 //
-// x + alpha dx moves node 2 (r + A(angles) (w[0..2] + L e_z)) on an arc when the frame
-// tilts by theta: its second-order shortening L theta^2 / 2 is micrometres, but the
-// connection below node 2 is stiff (EA / l_c, ~1e9 N/m) and feels it as kilonewtons of
-// force no Newton step predicted (on erd-10km a 5 mrad tilt of a 4.7 m beam: 2e5 N). Here
-// node 2's offset from the new frame origin is the old offset plus its linear change, and
-// node 2's elastic displacement w[0..2] is solved from it: to first order the same step,
-// without the arc.
+// - x + alpha dx moves node 2 (r + A(angles) (w[0..2] + L e_z)) on an arc when the frame
+//   tilts by theta: its second-order shortening L theta^2 / 2 is micrometres, but the
+//   connection below node 2 is stiff (EA / l_c, ~1e9 N/m) and feels it as kilonewtons of
+//   force no Newton step predicted (on erd-10km a 5 mrad tilt of a 4.7 m beam: 2e5 N).
+//   Here node 2's offset from its frame origin is the old offset plus its linear change,
+//   and its elastic displacement w[0..2] is solved from that.
+// - A node in contact moving by s around the hole on the tangent line penetrates the wall
+//   by s^2 / D (0.5 mm for 1 cm in an 8.5 in hole: 50 kN at 1e8 N/m). Here its distance
+//   from the centreline changes by the linear amount only and the rest of its motion
+//   turns it about the centreline; node 2 of the beam above follows it by the same shift,
+//   so that the connection between them sees none of it.
+// To first order this is the step x + alpha dx.
 #pragma once
 
 #include <vector>
@@ -16,8 +23,16 @@
 
 namespace tdsim::multibody {
 
-// out = x + alpha dx, then w[0..2] of every beam corrected as above (out may not alias x).
-void consistent_update(const MultibodyModel& model, const std::vector<double>& x, const std::vector<double>& dx,
-                       double alpha, std::vector<double>& out);
+// A node touching the wall at the base state of the step: node index (0 = top, i = frame
+// origin of beam i, beam_count = the bit) and its nearest md on the centreline.
+struct WallContact {
+  int node = 0;
+  double md = 0.0;
+};
+
+// out = x + alpha dx, then corrected as above (out may not alias x).
+void consistent_update(const MultibodyModel& model, const std::vector<WallContact>& contacts,
+                       const std::vector<double>& x, const std::vector<double>& dx, double alpha,
+                       std::vector<double>& out);
 
 }  // namespace tdsim::multibody

@@ -23,6 +23,7 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
   const int n = sys.size();
   const std::vector<double> zero(n, 0.0);
   std::vector<double> dx(n), trial(n);
+  std::vector<WallContact> wall;
   if (!solver.analyze(n, sys.col_ptr().data(), sys.row_index().data())) {
     rep.message = "linear solver cannot analyse the pattern: " + solver.last_error();
     return rep;
@@ -48,6 +49,13 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
       return rep;
     }
     const double r0 = norm2(sys.residual());
+    // The nodes on the wall at x (the line search's evaluations overwrite the contacts).
+    wall.clear();
+    for (std::size_t k = 0; k < m.contacts.size(); ++k) {
+      const ContactResult& c = sys.contact_results()[k];
+      if (c.normal_force > 0.0)
+        wall.push_back({m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1, c.md});
+    }
     for (int i = 0; i < n; ++i) dx[i] = -sys.residual()[i];
     if (!solver.factor(sys.values().data()) || !solver.solve(dx.data())) {
       lambda = std::max(10.0 * lambda, opt.initial_lambda);
@@ -68,7 +76,7 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
     const double alpha_full = alpha;
     bool decreased = false;
     for (int cut = 0; cut <= opt.max_step_cuts; ++cut) {
-      consistent_update(m, x, dx, alpha, trial);
+      consistent_update(m, wall, x, dx, alpha, trial);
       sys.evaluate(trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
       const double r1 = norm2(sys.residual());
       if (std::isfinite(r1) && r1 <= (1.0 - 1e-4 * alpha) * r0) {
