@@ -4,8 +4,7 @@
 // long). Targets (DESIGN.md): three-step <= 20 s on 1 thread, 2 threads >= 1.7x faster;
 // dynamic vs three-step: measure the ratio (the dynamic run is capped at
 // TDSIM_BENCH_DYNAMIC_MAX_TIME s of simulated time, default 60: then the ratio is a
-// lower bound, and the counter converged says so). static-newton: target <= 2 s (it does
-// not converge on erd-10km yet: converged = 0).
+// lower bound, and the counter converged says so). static-newton: target <= 2 s.
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>

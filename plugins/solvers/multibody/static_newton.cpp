@@ -94,8 +94,10 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
     // already shortened the step; raising lambda as well only slowed the erd-10km runs).
     if (!(alpha < alpha_full)) lambda *= opt.lambda_decrease;
   }
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "static Newton did not converge in %d iterations (residual %.3g N)",
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "static Newton did not converge in %d iterations (residual %.3g N; where the string buckles "
+                "there is no unique static path from the start: algorithm three-step integrates through it)",
                 opt.max_iterations, rep.residual);
   rep.message = buf;
   return rep;
