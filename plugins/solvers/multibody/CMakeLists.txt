@@ -35,6 +35,7 @@ if(TDSIM_BUILD_TESTS)
       tests/test_multibody_beam.cpp
       tests/test_multibody_engine.cpp
       tests/test_multibody_consistent_update.cpp
+      tests/test_multibody_static_start.cpp
       tests/multibody_test_support.cpp
     LIBRARIES tdsim_multibody_model)
 endif()

@@ -6,12 +6,10 @@
 
 #include "eigen_sparse_solver.h"
 #include "static_newton.h"
+#include "static_start.h"
 #include "tdsim/errors.h"
 #include "tdsim/string_layout.h"
 
-#ifdef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
-#include "static_chain_solver.h"
-#endif
 
 namespace tdsim::multibody {
 
@@ -127,38 +125,8 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
 
   std::vector<double> x = model.initial_state, v(model.size(), 0.0);
   std::string note;
-#ifdef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
-  if (opt.algorithm == "three-step" || opt.algorithm == "static-newton") {
-    static_chain::Options so;
-    so.beams_per_joint = opt.model.beams_per_joint;
-    const static_chain::Solution chain = static_chain::solve(c, op, src.layout, src.segments, *ctx.friction, so);
-    if (chain.lockup || chain.nodes.size() != model.node_md.size()) {
-      note = " (static chain locked up: started from the unloaded string)";
-    } else {
-      const int nb = model.beam_count();
-      StaticStart st;
-      st.tension.resize(nb);
-      st.torque.resize(nb);
-      for (int i = 0; i < nb; ++i) {
-        st.tension[i] = chain.segments[i].mean_tension();
-        st.torque[i] = chain.segments[i].torque;
-      }
-      // Each node at the wall where the chain's contact force presses it (StaticStart).
-      st.lateral.assign(nb + 1, V3<double>{0.0, 0.0, 0.0});
-      for (int i = 0; i <= nb; ++i) {
-        const static_chain::NodeState& nd = chain.nodes[i];
-        st.stretch.push_back(nd.stretch);
-        st.twist.push_back(nd.twist);
-        const double dn = tdsim::norm(nd.contact_direction);
-        if (i == 0 || !(nd.normal_force > 0.0) || !(dn > 0.5) || !ctx.contact) continue;
-        const double md = model.node_md[i] + nd.stretch;
-        const double r = wall_offset(*ctx.contact, nd.normal_force, nd.contact_radius, c.hole_at(md).diameter);
-        for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * nd.contact_direction[k] / dn;
-      }
-      set_initial_from_static(model, st, x);
-    }
-  }
-#endif
+  if (opt.algorithm == "three-step" || opt.algorithm == "static-newton")
+    note = start_from_static_chain(c, op, src, model, opt.model.beams_per_joint, *ctx.friction, ctx.contact, x);
   if (opt.algorithm == "static-newton") {
     StaticNewtonOptions so;
     so.residual_tolerance = opt.integrator.residual_tolerance;

@@ -2,6 +2,10 @@
 
 #include "connection_element.h"
 
+#ifdef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
+#include "static_chain_solver.h"
+#endif
+
 #include <algorithm>
 #include <cmath>
 
@@ -121,6 +125,43 @@ void set_initial_from_static(const MultibodyModel& m, const StaticStart& st, std
     P = W;
     s = sn;
   }
+}
+
+std::string start_from_static_chain(const Case& c, const Operation& op, const ModelSource& src,
+                                    const MultibodyModel& model, double beams_per_joint, const FrictionModel& friction,
+                                    const ContactLaw* contact, std::vector<double>& x) {
+#ifdef TDSIM_MULTIBODY_HAVE_STATIC_CHAIN
+  static_chain::Options so;
+  so.beams_per_joint = beams_per_joint;
+  const static_chain::Solution chain = static_chain::solve(c, op, src.layout, src.segments, friction, so);
+  if (chain.lockup || chain.nodes.size() != model.node_md.size())
+    return " (static chain locked up: started from the unloaded string)";
+  const int nb = model.beam_count();
+  StaticStart st;
+  st.tension.resize(nb);
+  st.torque.resize(nb);
+  for (int i = 0; i < nb; ++i) {
+    st.tension[i] = chain.segments[i].mean_tension();
+    st.torque[i] = chain.segments[i].torque;
+  }
+  // Each node at the wall where the chain's contact force presses it (StaticStart).
+  st.lateral.assign(nb + 1, V3<double>{0.0, 0.0, 0.0});
+  for (int i = 0; i <= nb; ++i) {
+    const static_chain::NodeState& nd = chain.nodes[i];
+    st.stretch.push_back(nd.stretch);
+    st.twist.push_back(nd.twist);
+    const double dn = tdsim::norm(nd.contact_direction);
+    if (i == 0 || !(nd.normal_force > 0.0) || !(dn > 0.5) || !contact) continue;
+    const double md = model.node_md[i] + nd.stretch;
+    const double r = wall_offset(*contact, nd.normal_force, nd.contact_radius, c.hole_at(md).diameter);
+    for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * nd.contact_direction[k] / dn;
+  }
+  set_initial_from_static(model, st, x);
+  return "";
+#else
+  (void)c, (void)op, (void)src, (void)model, (void)beams_per_joint, (void)friction, (void)contact, (void)x;
+  return " (static chain not built: started from the unloaded string)";
+#endif
 }
 
 }  // namespace tdsim::multibody

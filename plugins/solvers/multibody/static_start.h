@@ -18,6 +18,7 @@
 //   stress-free gap); its torsional mode -M / k_t from the chain's torque.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "system_model.h"
@@ -36,6 +37,13 @@ struct StaticStart {
 
 // Writes the coordinates of every beam but the held top frame into x (size model.size()).
 void set_initial_from_static(const MultibodyModel& model, const StaticStart& start, std::vector<double>& x);
+
+// Step 1 of the three-step algorithm: the static chain on the model's segments, and x set
+// from it as above (the held top keeps its frame). Returns a note for the run's message:
+// empty, or why x was left at the plain start (a locked-up chain).
+std::string start_from_static_chain(const Case& c, const Operation& op, const ModelSource& source,
+                                    const MultibodyModel& model, double beams_per_joint, const FrictionModel& friction,
+                                    const ContactLaw* contact, std::vector<double>& x);
 
 // Where a node pressed on the wall with normal force N sits off the centreline: the
 // distance D / 2 - r_c + delta with delta the contact law's penetration at N.
