@@ -59,6 +59,16 @@ V3<double> cayley_vector(const M3<double>& r) {
 V3<double> normal_part(const V3<double>& v, const V3<double>& t) { return sub(v, scale(dot(v, t), t)); }
 }  // namespace
 
+std::vector<WallContact> wall_contacts(const SystemAssembly& sys) {
+  const MultibodyModel& m = sys.model();
+  std::vector<WallContact> out;
+  for (std::size_t k = 0; k < m.contacts.size(); ++k) {
+    const ContactResult& c = sys.contact_results()[k];
+    if (c.normal_force > 0.0) out.push_back({m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1, c.md});
+  }
+  return out;
+}
+
 void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& contacts,
                        const std::vector<double>& x, const std::vector<double>& dx, double alpha,
                        std::vector<double>& out) {

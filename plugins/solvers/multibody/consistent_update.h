@@ -19,6 +19,7 @@
 
 #include <vector>
 
+#include "system_assembly.h"
 #include "system_model.h"
 
 namespace tdsim::multibody {
@@ -29,6 +30,9 @@ struct WallContact {
   int node = 0;
   double md = 0.0;
 };
+
+// The nodes touching the wall in the last evaluation of sys.
+std::vector<WallContact> wall_contacts(const SystemAssembly& sys);
 
 // out = x + alpha dx, then corrected as above (out may not alias x).
 void consistent_update(const MultibodyModel& model, const std::vector<WallContact>& contacts,

@@ -50,12 +50,7 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, std::
     }
     const double r0 = norm2(sys.residual());
     // The nodes on the wall at x (the line search's evaluations overwrite the contacts).
-    wall.clear();
-    for (std::size_t k = 0; k < m.contacts.size(); ++k) {
-      const ContactResult& c = sys.contact_results()[k];
-      if (c.normal_force > 0.0)
-        wall.push_back({m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1, c.md});
-    }
+    wall = wall_contacts(sys);
     for (int i = 0; i < n; ++i) dx[i] = -sys.residual()[i];
     if (!solver.factor(sys.values().data()) || !solver.solve(dx.data())) {
       lambda = std::max(10.0 * lambda, opt.initial_lambda);

@@ -108,10 +108,7 @@ TEST(MultibodyConsistentUpdate, IsThePlainStepToFirstOrder) {
   SystemAssembly sys(m, 1);
   const std::vector<double> zero(m.size(), 0.0);
   sys.evaluate(f.x.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (sys.contact_results()[k].normal_force > 0.0)
-      f.wall.push_back({m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1,
-                        sys.contact_results()[k].md});
+  f.wall = wall_contacts(sys);
   ASSERT_GT(f.wall.size(), 3u);  // the test needs nodes on the wall
   std::vector<double> out(m.size()), plain(m.size());
   double previous = 0.0;
@@ -137,10 +134,7 @@ TEST(MultibodyConsistentUpdate, StiffElementsSeeOnlyTheLinearisedChange) {
   const std::vector<double> zero(n, 0.0);
   sys.evaluate(f.x.data(), zero.data(), zero.data(), true, 0.0, 0.0, 1.0);  // K = dR/dx
   const std::vector<double> r0 = sys.residual();
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    if (sys.contact_results()[k].normal_force > 0.0)
-      f.wall.push_back({m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1,
-                        sys.contact_results()[k].md});
+  f.wall = wall_contacts(sys);
   const Eigen::MatrixXd K = testing::dense_matrix(sys);
   const Eigen::VectorXd predicted =
       Eigen::Map<const Eigen::VectorXd>(r0.data(), n) + K * Eigen::Map<const Eigen::VectorXd>(f.dx.data(), n);
