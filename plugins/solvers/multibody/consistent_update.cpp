@@ -20,7 +20,8 @@ V3<double> node_position(const MultibodyModel& m, const std::vector<double>& x, 
   return add(V3<double>{x[o], x[o + 1], x[o + 2]}, node2_offset(m.beams[node - 1], x.data() + o));
 }
 
-// The connection's rotation below beam b: vee(R2^T A_next - ...) / 2 with R2 = A_b cayley(w[3..5]).
+// The rotation of the connection below beam b as the element sees it:
+// rotation_vector_small(R2^T A_next), with R2 = A_b cayley(w[3..5]) node 2's orientation.
 V3<double> connection_rotation(const MultibodyModel& m, const double* qa, const double* qb, int b) {
   const M3<double> r2 = mul(m.beams[b].orientation(qa), cayley(V3<double>{qa[9], qa[10], qa[11]}));
   return rotation_vector_small(mul_tn(r2, m.beams[b + 1].orientation(qb)));
@@ -64,7 +65,8 @@ std::vector<WallContact> wall_contacts(const SystemAssembly& sys) {
   std::vector<WallContact> out;
   for (std::size_t k = 0; k < m.contacts.size(); ++k) {
     const ContactResult& c = sys.contact_results()[k];
-    if (c.normal_force > 0.0) out.push_back({m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1, c.md});
+    const int node = m.contacts[k].node == 1 ? m.contacts[k].beam : m.contacts[k].beam + 1;
+    if (c.normal_force > 0.0) out.push_back({node, c.md});
   }
   return out;
 }
