@@ -101,15 +101,15 @@ void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& 
   // the error h^2 |d theta|^2 is far below the step's own second order), plus the shift
   // of the next node less that of its own frame origin.
   const double h = 1e-4;
+  std::vector<double> xp(n), xm(n);  // x +- h dx
+  for (int i = 0; i < n; ++i) {
+    xp[i] = x[i] + h * dx[i];
+    xm[i] = x[i] - h * dx[i];
+  }
   for (int b = 0; b < nb; ++b) {
     const FlexibleBeam& beam = m.beams[b];
     const int o = m.offsets[b];
-    double qp[12], qm[12];  // every beam has at least the 12 coordinates r, angles, w[0..5]
-    for (int k = 0; k < 12; ++k) {
-      qp[k] = x[o + k] + h * dx[o + k];
-      qm[k] = x[o + k] - h * dx[o + k];
-    }
-    const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, qp), node2_offset(beam, qm)));
+    const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, &xp[o]), node2_offset(beam, &xm[o])));
     V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
     target = add(target, sub(shift[b + 1], shift[b]));
     double* q = out.data() + o;
@@ -122,16 +122,8 @@ void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& 
   // gives the connection its old rotation plus the linear change.
   for (int b = 0; b + 1 < nb; ++b) {
     const int oa = m.offsets[b], ob = m.offsets[b + 1];
-    double ap[12], am[12], bp[6], bm[6];
-    for (int k = 0; k < 12; ++k) {
-      ap[k] = x[oa + k] + h * dx[oa + k];
-      am[k] = x[oa + k] - h * dx[oa + k];
-    }
-    for (int k = 0; k < 6; ++k) {
-      bp[k] = x[ob + k] + h * dx[ob + k];
-      bm[k] = x[ob + k] - h * dx[ob + k];
-    }
-    const V3<double> rate = scale(0.5 / h, sub(connection_rotation(m, ap, bp, b), connection_rotation(m, am, bm, b)));
+    const V3<double> rate =
+        scale(0.5 / h, sub(connection_rotation(m, &xp[oa], &xp[ob], b), connection_rotation(m, &xm[oa], &xm[ob], b)));
     const V3<double> target = add(connection_rotation(m, x.data() + oa, x.data() + ob, b), scale(alpha, rate));
     // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
     const M3<double> r2 = mul(m.beams[b + 1].orientation(out.data() + ob), transposed(rotation_with_small_vector(target)));
