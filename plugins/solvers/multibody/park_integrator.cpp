@@ -52,11 +52,15 @@ bool ParkIntegrator::step(double h) {
   // and the factorisation only when needed).
   bool refresh = true;
   double previous = 0.0;
-  // Backtracking: a correction that raises the residual norm is halved (up to four times).
-  // A node at first touch of the wall (the normal force has a kink there) otherwise makes
-  // Newton jump back and forth between the two sides of the kink for ever.
-  double accepted_norm = 0.0;
-  int backtracks = 0;
+  // Globalisation: a correction that raises the residual norm is first watched (one
+  // Newton step from the trial point is taken before judging it), then halved (up to four
+  // times). A node at first touch of the wall (the normal force has a kink there) would
+  // otherwise make Newton jump back and forth between the two sides of the kink for ever,
+  // and halving alone keeps a contact the full step closes open for ever.
+  double accepted_norm = 0.0, previous_norm = 0.0;
+  int backtracks = 0, watchdogs = 0;
+  bool watching = false;
+  std::vector<double> a_best, step_best;
   for (; it < opt_.max_newton_iterations; ++it) {
     for (int i = 0; i < n; ++i) {
       v_[i] = vhat_[i] + beta * a[i];
@@ -74,16 +78,49 @@ bool ParkIntegrator::step(double h) {
       norm += R[i] * R[i];
     }
     if (!finite) break;
-    if (it > 0 && norm > accepted_norm && backtracks < 4) {
-      ++backtracks;
-      for (int i = 0; i < n; ++i) {
-        step_[i] *= 0.5;
-        a[i] -= step_[i];
+    if (it > 0 && norm > accepted_norm) {
+      if (watching) {
+        // The watched step did not pay off: back to the best point, halve from there.
+        watching = false;
+        a = a_best;
+        for (int i = 0; i < n; ++i) {
+          step_[i] = 0.5 * step_best[i];
+          a[i] += step_[i];
+        }
+        backtracks = 1;
+        refresh = true;
+        continue;
       }
-      continue;
+      if (backtracks == 0 && watchdogs < 2) {
+        // Watchdog: a contact closed by the full step is invisible to the Jacobian of the
+        // point before it (open contact, no stiffness), so halving keeps Newton on the
+        // open side for ever. Take one Newton step from the trial point (with its own
+        // Jacobian) before judging it.
+        watching = true;
+        ++watchdogs;
+        a_best = a;
+        step_best = step_;
+        for (int i = 0; i < n; ++i) a_best[i] -= step_[i];
+        if (!refresh) {
+          refresh = true;
+          sys_.evaluate(x_.data(), v_.data(), a.data(), true, 1.0, beta, beta * beta);
+        }
+      } else if (backtracks < 4) {
+        ++backtracks;
+        for (int i = 0; i < n; ++i) {
+          step_[i] *= 0.5;
+          a[i] -= step_[i];
+        }
+        continue;
+      } else {
+        backtracks = 0;
+        accepted_norm = norm;
+      }
+    } else {
+      watching = false;
+      backtracks = 0;
+      accepted_norm = norm;
     }
-    backtracks = 0;
-    accepted_norm = norm;
     for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
     if (refresh && !solver_.factor(sys_.values().data())) break;
     if (!solver_.solve(rhs_.data())) break;
@@ -96,7 +133,12 @@ bool ParkIntegrator::step(double h) {
       a[i] += rhs_[i];
     }
     if (!ok) break;
-    if (dmax <= opt_.newton_tolerance) {
+    // At the roundoff floor the residual stops falling (positions of 1e4 m through
+    // connection stiffnesses of 1e9 N/m leave newtons of noise) while the corrections
+    // stay near the tolerance: that is convergence too.
+    const bool at_floor = it > 0 && dmax <= 10.0 * opt_.newton_tolerance && norm > 0.25 * previous_norm;
+    previous_norm = norm;
+    if (dmax <= opt_.newton_tolerance || at_floor) {
       converged = true;
       ++it;
       break;

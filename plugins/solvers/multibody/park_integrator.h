@@ -13,8 +13,13 @@
 // steps (3 in a row with <= 4 iterations) h doubles up to h_max. The Newton matrix is
 // refreshed at the first iteration of a step and whenever a correction is not at least
 // five times smaller than the one before (modified Newton); a correction that raises the
-// residual norm is halved, up to four times (a contact at first touch would otherwise make
-// Newton jump between its two sides).
+// residual norm is watched (a Newton step from the trial point, with its Jacobian, is
+// taken before judging it: a contact the full step closes is invisible to the Jacobian of
+// the open side), and if that does not lower the norm below the best, halved from the best
+// point, up to four times (a contact at first touch would otherwise make Newton jump
+// between its two sides). Converged when no coordinate moves more than the tolerance, or
+// at the roundoff floor (the residual stops falling while the corrections are within ten
+// times the tolerance).
 #pragma once
 
 #include <array>
