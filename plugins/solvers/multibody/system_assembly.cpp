@@ -9,9 +9,19 @@ namespace tdsim::multibody {
 
 namespace {
 
+// The Newton matrix needs only the combination beta_v dQ/dv + beta_x dQ/dx: seeding
+// coordinate i with the derivative beta_x and its velocity with beta_v in the same slot
+// gives that combination directly, exactly, with half the derivatives of seeding them
+// apart (positions and velocities of one step move together: dx = beta_x da, dv = beta_v da).
 template <int N>
-void seed(Dual<N>* out, const double* values, int count, int first_index) {
-  for (int i = 0; i < count; ++i) out[i] = Dual<N>::variable(values[i], first_index + i);
+void seed(Dual<N>* x_out, Dual<N>* v_out, const double* x, const double* v, int count, int first_index,
+          double beta_x, double beta_v) {
+  for (int i = 0; i < count; ++i) {
+    x_out[i] = Dual<N>(x[i]);
+    x_out[i].d[first_index + i] = beta_x;
+    v_out[i] = Dual<N>(v[i]);
+    v_out[i].d[first_index + i] = beta_v;
+  }
 }
 
 // Generalised forces of a force F and moment M (global) at a beam node. Node 1: the frame
@@ -58,25 +68,21 @@ void node_kinematics(const T* x, const T* v, double length, const M3<double>& a_
   }
 }
 
-template <int N>
+// n: the node's coordinates (6 at node 1, 12 at node 2).
+template <int n>
 void contact_dual(const MultibodyModel& m, const ContactSite& site, const double* x, const double* v, double& md,
-                  std::vector<double>& q, Eigen::MatrixXd& jx, Eigen::MatrixXd& jv, ContactResult& res) {
-  constexpr int n = N / 2;
-  Dual<N> xd[n], vd[n];
-  seed(xd, x, n, 0);
-  seed(vd, v, n, n);
+                  double beta_x, double beta_v, std::vector<double>& q, Eigen::MatrixXd& jac, ContactResult& res) {
+  Dual<n> xd[n], vd[n];
+  seed(xd, vd, x, v, n, 0, beta_x, beta_v);
   const FlexibleBeam& b = m.beams[site.beam];
-  V3<Dual<N>> P, Pr, om;
-  node_kinematics<N / 12>(xd, vd, b.length(), b.a_ref(), P, Pr, om);
-  const NodeContact<Dual<N>> c = node_contact(m.env, site.radius, P, Pr, om, md);
-  Dual<N> qd[n];
-  node_generalized<N / 12>(xd, b.length(), b.a_ref(), c.force, c.moment, qd);
+  V3<Dual<n>> P, Pr, om;
+  node_kinematics<n / 6>(xd, vd, b.length(), b.a_ref(), P, Pr, om);
+  const NodeContact<Dual<n>> c = node_contact(m.env, site.radius, P, Pr, om, md);
+  Dual<n> qd[n];
+  node_generalized<n / 6>(xd, b.length(), b.a_ref(), c.force, c.moment, qd);
   for (int i = 0; i < n; ++i) {
     q[i] = qd[i].v;
-    for (int k = 0; k < n; ++k) {
-      jx(i, k) = qd[i].d[k];
-      jv(i, k) = qd[i].d[n + k];
-    }
+    for (int k = 0; k < n; ++k) jac(i, k) = qd[i].d[k];
   }
   res = {c.normal_force, c.offset, c.md, c.penetration};
 }
@@ -115,12 +121,10 @@ SystemAssembly::SystemAssembly(const MultibodyModel& model, int threads) : model
     }
   }
   conn_.resize(model_.connections.size());
-  conn_jx_.assign(model_.connections.size(), Eigen::Matrix<double, 18, 18>::Zero());
-  conn_jv_.assign(model_.connections.size(), Eigen::Matrix<double, 18, 18>::Zero());
+  conn_jac_.assign(model_.connections.size(), Eigen::Matrix<double, 18, 18>::Zero());
   const std::size_t nc = model_.contacts.size();
   contact_q_.resize(nc);
-  contact_jx_.resize(nc);
-  contact_jv_.resize(nc);
+  contact_jac_.resize(nc);
   contact_res_.resize(nc);
   contact_md_.resize(nc);
   contact_at_node1_.assign(nb, -1);
@@ -128,8 +132,7 @@ SystemAssembly::SystemAssembly(const MultibodyModel& model, int threads) : model
     const ContactSite& s = model_.contacts[k];
     const int dim = s.node == 1 ? 6 : 12;
     contact_q_[k].assign(dim, 0.0);
-    contact_jx_[k] = Eigen::MatrixXd::Zero(dim, dim);
-    contact_jv_[k] = Eigen::MatrixXd::Zero(dim, dim);
+    contact_jac_[k] = Eigen::MatrixXd::Zero(dim, dim);
     contact_md_[k] = s.md;
     if (s.node == 1) contact_at_node1_[s.beam] = static_cast<int>(k);
     else bit_contact_ = static_cast<int>(k);
@@ -166,7 +169,8 @@ void SystemAssembly::evaluate_beams(const double* x, const double* v) {
   }
 }
 
-void SystemAssembly::evaluate_connections(const double* x, const double* v, bool jacobian) {
+void SystemAssembly::evaluate_connections(const double* x, const double* v, bool jacobian, double beta_v,
+                                          double beta_x) {
   const int nconn = static_cast<int>(model_.connections.size());
 #pragma omp for schedule(static)
   for (int j = 0; j < nconn; ++j) {
@@ -178,21 +182,16 @@ void SystemAssembly::evaluate_connections(const double* x, const double* v, bool
       conn_[j] = multibody::connection_loads<double>(p, a.a_ref(), a.length(), b.a_ref(), x + oa, v + oa, x + ob, v + ob);
       continue;
     }
-    using D = Dual<36>;
+    using D = Dual<18>;
     D xa[12], va[12], xb[6], vb[6];
-    seed(xa, x + oa, 12, 0);
-    seed(xb, x + ob, 6, 12);
-    seed(va, v + oa, 12, 18);
-    seed(vb, v + ob, 6, 30);
+    seed(xa, va, x + oa, v + oa, 12, 0, beta_x, beta_v);
+    seed(xb, vb, x + ob, v + ob, 6, 12, beta_x, beta_v);
     const ConnectionLoads<D> L = multibody::connection_loads<D>(p, a.a_ref(), a.length(), b.a_ref(), xa, va, xb, vb);
     ConnectionLoads<double>& out = conn_[j];
     for (int i = 0; i < 18; ++i) {
       const D& q = i < 12 ? L.qa[i] : L.qb[i - 12];
       (i < 12 ? out.qa[i] : out.qb[i - 12]) = q.v;
-      for (int k = 0; k < 18; ++k) {
-        conn_jx_[j](i, k) = q.d[k];
-        conn_jv_[j](i, k) = q.d[18 + k];
-      }
+      for (int k = 0; k < 18; ++k) conn_jac_[j](i, k) = q.d[k];
     }
     for (int i = 0; i < 3; ++i) {
       out.force[i] = L.force[i].v;
@@ -201,7 +200,8 @@ void SystemAssembly::evaluate_connections(const double* x, const double* v, bool
   }
 }
 
-void SystemAssembly::evaluate_contacts(const double* x, const double* v, bool jacobian) {
+void SystemAssembly::evaluate_contacts(const double* x, const double* v, bool jacobian, double beta_v,
+                                       double beta_x) {
   const int nc = static_cast<int>(model_.contacts.size());
 #pragma omp for schedule(static)
   for (int k = 0; k < nc; ++k) {
@@ -210,10 +210,10 @@ void SystemAssembly::evaluate_contacts(const double* x, const double* v, bool ja
     const int o = model_.offsets[s.beam];
     if (jacobian) {
       if (s.node == 1)
-        contact_dual<12>(model_, s, x + o, v + o, contact_md_[k], contact_q_[k], contact_jx_[k], contact_jv_[k],
-                         contact_res_[k]);
+        contact_dual<6>(model_, s, x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
+                        contact_res_[k]);
       else
-        contact_dual<24>(model_, s, x + o, v + o, contact_md_[k], contact_q_[k], contact_jx_[k], contact_jv_[k],
+        contact_dual<12>(model_, s, x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
                          contact_res_[k]);
       continue;
     }
@@ -261,20 +261,18 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     if (!damping_reference_.empty()) D.block(6, 6, H, H) -= beta_x * damping_reference_[o + 5] * (b.damping() * spin_shift(H));
     b.add_gravity_stiffness(x_eval_ + o, beta_x, D);
     if (i > 0) {
-      D.topLeftCorner(6, 6) -= beta_v * conn_jv_[i - 1].block<6, 6>(12, 12) + beta_x * conn_jx_[i - 1].block<6, 6>(12, 12);
+      D.topLeftCorner(6, 6) -= conn_jac_[i - 1].block<6, 6>(12, 12);
     }
     if (i < nconn) {
-      D.topLeftCorner(12, 12) -= beta_v * conn_jv_[i].block<12, 12>(0, 0) + beta_x * conn_jx_[i].block<12, 12>(0, 0);
+      D.topLeftCorner(12, 12) -= conn_jac_[i].block<12, 12>(0, 0);
       upper_[i].setZero();
       lower_[i].setZero();
-      upper_[i].topLeftCorner(12, 6) =
-          -(beta_v * conn_jv_[i].block<12, 6>(0, 12) + beta_x * conn_jx_[i].block<12, 6>(0, 12));
-      lower_[i].topLeftCorner(6, 12) =
-          -(beta_v * conn_jv_[i].block<6, 12>(12, 0) + beta_x * conn_jx_[i].block<6, 12>(12, 0));
+      upper_[i].topLeftCorner(12, 6) = -conn_jac_[i].block<12, 6>(0, 12);
+      lower_[i].topLeftCorner(6, 12) = -conn_jac_[i].block<6, 12>(12, 0);
     }
-    if (c1 >= 0) D.topLeftCorner(6, 6) -= beta_v * contact_jv_[c1] + beta_x * contact_jx_[c1];
+    if (c1 >= 0) D.topLeftCorner(6, 6) -= contact_jac_[c1];
     if (i == nb - 1 && bit_contact_ >= 0)
-      D.topLeftCorner(12, 12) -= beta_v * contact_jv_[bit_contact_] + beta_x * contact_jx_[bit_contact_];
+      D.topLeftCorner(12, 12) -= contact_jac_[bit_contact_];
     if (i == 0) {  // held frame: identity rows and columns
       D.topRows(6).setZero();
       D.leftCols(6).setZero();
@@ -313,8 +311,8 @@ void SystemAssembly::evaluate(const double* x, const double* v, const double* a,
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     evaluate_beams(x, v);
-    evaluate_connections(x, v, matrix);
-    evaluate_contacts(x, v, matrix);
+    evaluate_connections(x, v, matrix, beta_v, beta_x);
+    evaluate_contacts(x, v, matrix, beta_v, beta_x);
     assemble(a, matrix, alpha_m, beta_v, beta_x);
   }
 }

@@ -64,17 +64,16 @@ class SystemAssembly {
   // Nearest-md guesses of the contacts (kept between evaluations).
   std::vector<double>& contact_md() { return contact_md_; }
 
-  // Element Jacobians of the last matrix evaluation (tests).
-  const Eigen::Matrix<double, 18, 18>& connection_dx(int j) const { return conn_jx_[j]; }
-  const Eigen::Matrix<double, 18, 18>& connection_dv(int j) const { return conn_jv_[j]; }
-  const Eigen::MatrixXd& contact_dx(int k) const { return contact_jx_[k]; }
-  const Eigen::MatrixXd& contact_dv(int k) const { return contact_jv_[k]; }
+  // Element Jacobians of the last matrix evaluation, beta_v dQ/dv + beta_x dQ/dx (tests:
+  // beta_v = 0, beta_x = 1 gives dQ/dx, and the other way round dQ/dv).
+  const Eigen::Matrix<double, 18, 18>& connection_jacobian(int j) const { return conn_jac_[j]; }
+  const Eigen::MatrixXd& contact_jacobian(int k) const { return contact_jac_[k]; }
   const std::vector<double>& contact_q(int k) const { return contact_q_[k]; }
 
  private:
   void evaluate_beams(const double* x, const double* v);
-  void evaluate_connections(const double* x, const double* v, bool jacobian);
-  void evaluate_contacts(const double* x, const double* v, bool jacobian);
+  void evaluate_connections(const double* x, const double* v, bool jacobian, double beta_v, double beta_x);
+  void evaluate_contacts(const double* x, const double* v, bool jacobian, double beta_v, double beta_x);
   void assemble(const double* a, bool matrix, double alpha_m, double beta_v, double beta_x);
 
   const MultibodyModel& model_;
@@ -84,9 +83,9 @@ class SystemAssembly {
   std::vector<BeamInertia> inertia_;
   std::vector<Eigen::VectorXd> own_;           // per beam own forces
   std::vector<ConnectionLoads<double>> conn_;
-  std::vector<Eigen::Matrix<double, 18, 18>> conn_jx_, conn_jv_;
+  std::vector<Eigen::Matrix<double, 18, 18>> conn_jac_;  // beta_v dQ/dv + beta_x dQ/dx
   std::vector<std::vector<double>> contact_q_;
-  std::vector<Eigen::MatrixXd> contact_jx_, contact_jv_;
+  std::vector<Eigen::MatrixXd> contact_jac_;
   std::vector<ContactResult> contact_res_;
   std::vector<double> contact_md_;
   std::vector<Eigen::MatrixXd> diag_, upper_, lower_;  // blocks (i,i), (i,i+1), (i+1,i)

@@ -77,9 +77,18 @@ TEST(MultibodyJacobians, ConnectionMatchesFiniteDifferences) {
   ASSERT_GE(m.connections.size(), 3u);
   SystemAssembly sys(m, 1);
   Perturbed s = perturbed_state(m, 7);
+  std::vector<Eigen::MatrixXd> jxs, jvs;
   sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, 0.0, 1.0);
+  for (std::size_t j = 0; j < m.connections.size(); ++j) jxs.push_back(sys.connection_jacobian(static_cast<int>(j)));
+  sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, 1.0, 0.0);
+  for (std::size_t j = 0; j < m.connections.size(); ++j) jvs.push_back(sys.connection_jacobian(static_cast<int>(j)));
+  // The combination the Newton matrix uses is the sum, term by term.
+  sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, 0.3, 0.09);
+  for (std::size_t j = 0; j < m.connections.size(); ++j)
+    EXPECT_LT(max_abs(sys.connection_jacobian(static_cast<int>(j)) - (0.3 * jvs[j] + 0.09 * jxs[j])),
+              1e-12 * max_abs(jxs[j]));
   for (std::size_t j = 0; j < m.connections.size(); ++j) {
-    const Eigen::MatrixXd jx = sys.connection_dx(static_cast<int>(j)), jv = sys.connection_dv(static_cast<int>(j));
+    const Eigen::MatrixXd jx = jxs[j], jv = jvs[j];
     Eigen::MatrixXd fx(18, 18), fv(18, 18);
     for (int l = 0; l < 18; ++l) {
       const int g = l < 12 ? m.offsets[j] + l : m.offsets[j + 1] + (l - 12);
@@ -116,13 +125,17 @@ TEST(MultibodyJacobians, ContactAndFrictionMatchFiniteDifferences) {
   int active = 0;
   for (unsigned seed = 1; seed <= 3; ++seed) {
     Perturbed s = perturbed_state(m, seed);
+    std::vector<Eigen::MatrixXd> jxs, jvs;
     sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, 0.0, 1.0);
+    for (std::size_t k = 0; k < m.contacts.size(); ++k) jxs.push_back(sys.contact_jacobian(static_cast<int>(k)));
+    sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, 1.0, 0.0);
+    for (std::size_t k = 0; k < m.contacts.size(); ++k) jvs.push_back(sys.contact_jacobian(static_cast<int>(k)));
     for (std::size_t k = 0; k < m.contacts.size(); ++k) {
       const ContactSite& site = m.contacts[k];
       if (!(sys.contact_results()[k].normal_force > 0.0)) continue;
       ++active;
       const int dim = site.node == 1 ? 6 : 12;
-      const Eigen::MatrixXd jx = sys.contact_dx(static_cast<int>(k)), jv = sys.contact_dv(static_cast<int>(k));
+      const Eigen::MatrixXd jx = jxs[k], jv = jvs[k];
       Eigen::MatrixXd fx(dim, dim), fv(dim, dim);
       for (int l = 0; l < dim; ++l) {
         const int g = m.offsets[site.beam] + l;
