@@ -11,6 +11,7 @@ add_library(tdsim_multibody_model STATIC
   static_newton.cpp
   consistent_update.cpp
   eigen_sparse_solver.cpp
+  block_tridiagonal_solver.cpp
   static_start.cpp
   multibody_run.cpp)
 target_include_directories(tdsim_multibody_model PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -36,6 +37,7 @@ if(TDSIM_BUILD_TESTS)
       tests/test_multibody_engine.cpp
       tests/test_multibody_consistent_update.cpp
       tests/test_multibody_static_start.cpp
+      tests/test_multibody_block_solver.cpp
       tests/multibody_test_support.cpp
     LIBRARIES tdsim_multibody_model)
 endif()

@@ -60,7 +60,9 @@ const tdsim_param_spec kParams[] = {
            "piece) needs several beams to lie on the wall"),
     {"normal_modes", TDSIM_PARAM_INTEGER, "", 0, 0, 12, nullptr, nullptr,
      "fixed-interface normal modes per beam beyond the 6 constraint modes"},
-    {"linear_solver", TDSIM_PARAM_TEXT, "", 0, 0, 0, "klu", nullptr, "linear-solver plugin for the Newton matrix"},
+    {"linear_solver", TDSIM_PARAM_TEXT, "", 0, 0, 0, "block-tridiagonal", nullptr,
+     "block-tridiagonal (the chain's own two-ended block elimination, KLU behind it) or a linear-solver plugin "
+     "(klu, umfpack, banded, eigen-lu) for the Newton matrix"},
     {"friction_velocity", TDSIM_PARAM_CHOICE, "", 0, 0, 0, "operation", "operation|motion",
      "sliding velocity from the operation (paper's second way) or the beams' motion (first way: the string driven "
      "at the top, run to steady motion)"},

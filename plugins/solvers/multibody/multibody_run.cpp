@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "block_tridiagonal_solver.h"
 #include "eigen_sparse_solver.h"
 #include "static_newton.h"
 #include "static_start.h"
@@ -119,8 +120,19 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
   src.segments = segment_string(src.layout, opt.model.beams_per_joint, opt.model.max_beam_length);
   const MultibodyModel model = build_model(src, op, opt.model, ctx.contact, ctx.friction);
   SystemAssembly sys(model, ctx.threads);
-  std::unique_ptr<LinearSolver> solver =
-      ctx.make_linear_solver ? ctx.make_linear_solver(opt.linear_solver) : make_eigen_sparse_solver();
+  std::unique_ptr<LinearSolver> solver;
+  auto plugin_solver = [&](const std::string& name) {
+    return ctx.make_linear_solver ? ctx.make_linear_solver(name) : make_eigen_sparse_solver();
+  };
+  if (opt.linear_solver == "block-tridiagonal") {
+    // The chain's own block elimination, with KLU (or whatever the host has) behind it for
+    // the rare matrix it cannot solve accurately.
+    std::unique_ptr<LinearSolver> fallback = plugin_solver("klu");
+    if (!fallback) fallback = make_eigen_sparse_solver();
+    solver = std::make_unique<BlockTridiagonalSolver>(sys, ctx.threads, std::move(fallback));
+  } else {
+    solver = plugin_solver(opt.linear_solver);
+  }
   if (!solver) throw InputError("models.multibody.linear_solver: no linear solver '" + opt.linear_solver + "'");
 
   std::vector<double> x = model.initial_state, v(model.size(), 0.0);

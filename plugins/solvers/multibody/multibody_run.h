@@ -13,7 +13,7 @@ namespace tdsim::multibody {
 
 struct RunOptions {
   std::string algorithm = "three-step";  // three-step | dynamic | static-newton
-  std::string linear_solver = "klu";
+  std::string linear_solver = "block-tridiagonal";
   ModelOptions model;
   IntegratorOptions integrator;
 };

@@ -64,6 +64,13 @@ class SystemAssembly {
   // Nearest-md guesses of the contacts (kept between evaluations).
   std::vector<double>& contact_md() { return contact_md_; }
 
+  // Blocks of the last matrix evaluation: (i, i), (i, i+1) and (i+1, i). The couplings
+  // are nonzero only on the 6 frame coordinates of beam i + 1 (columns of upper_block,
+  // rows of lower_block).
+  const Eigen::MatrixXd& diagonal_block(int i) const { return diag_[i]; }
+  const Eigen::MatrixXd& upper_block(int i) const { return upper_[i]; }
+  const Eigen::MatrixXd& lower_block(int i) const { return lower_[i]; }
+
   // Element Jacobians of the last matrix evaluation, beta_v dQ/dv + beta_x dQ/dx (tests:
   // beta_v = 0, beta_x = 1 gives dQ/dx, and the other way round dQ/dv).
   const Eigen::Matrix<double, 18, 18>& connection_jacobian(int j) const { return conn_jac_[j]; }

@@ -102,6 +102,7 @@ TEST(MultibodyEngine, ResultsDoNotDependOnTheLinearSolver) {
   for (const char* s : {"klu", "banded", "eigen-lu", "umfpack"})
     if (plugins.registry().find(TDSIM_KIND_LINEAR_SOLVER, s)) solvers.push_back(s);
   ASSERT_GE(solvers.size(), 2u) << "need at least two linear-solver plugins";
+  solvers.push_back("block-tridiagonal");  // the engine's own
   RunOptions o = quick("dynamic");
   o.linear_solver = solvers[0];
   const EngineResult ref = run_operation(c, c.operations[0], plugins.context(1), o);
