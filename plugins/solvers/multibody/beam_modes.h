@@ -32,12 +32,20 @@ struct BeamSection {
   double bending_inertia_per_length = 0.0;  // kg*m (about a diameter, per length)
 };
 
+// Beam-sized matrices with their storage inline (at most 12 normal modes: H <= 18 modal
+// coordinates, n <= 24 coordinates per beam): the evaluations allocate nothing.
+constexpr int kMaxModes = 18, kMaxBeamSize = 24;
+using BeamMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxBeamSize, kMaxBeamSize>;
+using BeamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxBeamSize, 1>;
+using ModeRows = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxModes>;     // 3 x H
+using ModeColumns = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxModes, 3>;  // H x 3
+
 struct ModeSample {
   double s = 0.0;               // m, position along the beam axis
   double mass = 0.0;            // kg
   Eigen::Vector3d rotary;       // kg*m2: rotary inertia of the slice about x, y, z
-  Eigen::MatrixXd phi;          // 3 x H: elastic displacement per modal coordinate
-  Eigen::MatrixXd psi;          // 3 x H: elastic rotation per modal coordinate
+  ModeRows phi;                 // 3 x H: elastic displacement per modal coordinate
+  ModeRows psi;                 // 3 x H: elastic rotation per modal coordinate
 };
 
 class BeamModes {

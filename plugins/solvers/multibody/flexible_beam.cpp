@@ -22,11 +22,11 @@ FlexibleBeam::FlexibleBeam(std::shared_ptr<const BeamModes> modes, const M3<doub
   stiffness_ = stiffness_factor * modes_->stiffness();
   damping_ = structural_damping * stiffness_;
   const int H = modes_->count();
-  sum_m_phi_ = Eigen::MatrixXd::Zero(3, H);
-  mww_ = Eigen::MatrixXd::Zero(H, H);
-  sum_j_psi_ = Eigen::MatrixXd::Zero(3, H);
+  sum_m_phi_ = ModeRows::Zero(3, H);
+  mww_ = BeamMatrix::Zero(H, H);
+  sum_j_psi_ = ModeRows::Zero(3, H);
   sum_j_.setZero();
-  geometric_ = Eigen::MatrixXd::Zero(H, H);
+  geometric_ = BeamMatrix::Zero(H, H);
   axial_stiffness_ = stiffness_(2, 2);
   const double mu = modes_->section().mass_per_length;
   for (const ModeSample& s : modes_->samples()) {
@@ -56,26 +56,26 @@ void FlexibleBeam::inertia(const double* q, const double* qd, BeamInertia& out) 
   double m = 0.0;
   Eigen::Vector3d S = Eigen::Vector3d::Zero();
   Eigen::Matrix3d Jpp = sum_j_.asDiagonal();
-  Eigen::MatrixXd Jpw = sum_j_psi_;
-  Eigen::VectorXd h = Eigen::VectorXd::Zero(n);  // in xi
+  ModeRows Jpw = sum_j_psi_;
+  BeamVector h = BeamVector::Zero(n);  // in xi
   for (const ModeSample& s : modes_->samples()) {
     const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi * w;
     const Eigen::Matrix3d ut = skew(u);
     m += s.mass;
     S += s.mass * u;
     Jpp += s.mass * ut.transpose() * ut;
-    Jpw += s.mass * ut * s.phi;
+    Jpw.noalias() += (s.mass * ut) * s.phi;
     const Eigen::Vector3d pw = s.phi * wd;
     const Eigen::Vector3d gamma = om.cross(om.cross(u)) + 2.0 * om.cross(pw);
     h.segment<3>(0) += s.mass * gamma;  // rotated by A below
     h.segment<3>(3) += s.mass * ut * gamma;
-    h.segment(6, H) += s.mass * s.phi.transpose() * gamma;
+    h.segment(6, H).noalias() += s.phi.transpose() * (s.mass * gamma);
   }
   h.segment<3>(0) = A * h.segment<3>(0).eval();
   const Eigen::Vector3d Om = sum_j_.asDiagonal() * om + Eigen::Vector3d(sum_j_psi_ * wd);
   h.segment<3>(3) += om.cross(Om);
 
-  Eigen::MatrixXd Mx = Eigen::MatrixXd::Zero(n, n);
+  BeamMatrix Mx = BeamMatrix::Zero(n, n);
   Mx.block<3, 3>(0, 0) = m * Eigen::Matrix3d::Identity();
   Mx.block<3, 3>(0, 3) = -A * skew(S);
   Mx.block(0, 6, 3, H) = A * sum_m_phi_;
@@ -86,14 +86,16 @@ void FlexibleBeam::inertia(const double* q, const double* qd, BeamInertia& out) 
   Mx.block(6, 0, H, 3) = Mx.block(0, 6, 3, H).transpose();
   Mx.block(6, 3, H, 3) = Mx.block(3, 6, 3, H).transpose();
 
-  // xi = B qd: B = diag(I, G, I).
-  Eigen::MatrixXd B = Eigen::MatrixXd::Identity(n, n);
-  B.block<3, 3>(3, 3) = G;
-  out.mass = B.transpose() * Mx * B;
+  // xi = B qd: B = diag(I, G, I), so B^T Mx B only turns the angle rows and columns by G.
+  out.mass = Mx;
+  out.mass.middleRows<3>(3) = G.transpose() * Mx.middleRows<3>(3);
+  out.mass.middleCols<3>(3) = out.mass.middleCols<3>(3) * G;
   out.mass = 0.5 * (out.mass + out.mass.transpose()).eval();
-  Eigen::VectorXd bdot_qd = Eigen::VectorXd::Zero(n);
-  bdot_qd.segment<3>(3) = Eigen::Vector3d(gdot[0], gdot[1], gdot[2]);
-  out.forces = B.transpose() * (Mx * bdot_qd + h);
+  // B^T (Mx B' qd + h), B' qd = (0, G' qd_angles, 0).
+  BeamVector f = h;
+  f.noalias() += Mx.middleCols<3>(3) * Eigen::Vector3d(gdot[0], gdot[1], gdot[2]);
+  f.segment<3>(3) = G.transpose() * f.segment<3>(3).eval();
+  out.forces = f;
 }
 
 void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) const {
@@ -102,7 +104,7 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) 
   Eigen::Map<Eigen::VectorXd> fw(f + 6, H);
   fw -= stiffness_ * w + damping_ * wd;
   {  // second-order axial strain: U += k_a (w2 g + g^2 / 2)
-    const Eigen::VectorXd Gw = geometric_ * w;
+    const BeamVector Gw = geometric_ * w;
     const double g = 0.5 * w.dot(Gw), e = w[2] + g;
     fw -= axial_stiffness_ * (e * Gw);
     fw[2] -= axial_stiffness_ * g;
@@ -113,7 +115,7 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) 
   const Eigen::Matrix3d G = to_eigen(angular_velocity_matrix(ang));
   const double mu = modes_->section().mass_per_length;
   Eigen::Vector3d qpi = Eigen::Vector3d::Zero();
-  Eigen::VectorXd qw = Eigen::VectorXd::Zero(H);
+  BeamVector qw = BeamVector::Zero(H);
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (const ModeSample& s : modes_->samples()) {
     const Eigen::Vector3d F(0, 0, weight_per_length_ * s.mass / mu);
@@ -142,7 +144,8 @@ void FlexibleBeam::add_gravity_stiffness(const double* q, double scale, Eigen::M
   // dFb/dtheta = [Fb]x G (A' = A [omega]x, omega = G theta'); u = rho + Phi w.
   Eigen::Vector3d qpi = Eigen::Vector3d::Zero();
   Eigen::Matrix3d dqpi_dth = Eigen::Matrix3d::Zero();
-  Eigen::MatrixXd dqpi_dw = Eigen::MatrixXd::Zero(3, H), dfw_dth = Eigen::MatrixXd::Zero(H, 3);
+  ModeRows dqpi_dw = ModeRows::Zero(3, H);
+  ModeColumns dfw_dth = ModeColumns::Zero(H, 3);
   for (const ModeSample& s : modes_->samples()) {
     const Eigen::Vector3d F(0, 0, weight_per_length_ * s.mass / mu);
     const Eigen::Vector3d Fb = A.transpose() * F;
@@ -171,11 +174,11 @@ double FlexibleBeam::strain_energy(const double* q) const {
   return 0.5 * w.dot(stiffness_ * w) + axial_stiffness_ * (w[2] * g + 0.5 * g * g);
 }
 
-Eigen::MatrixXd FlexibleBeam::elastic_hessian(const double* q) const {
+BeamMatrix FlexibleBeam::elastic_hessian(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
-  const Eigen::VectorXd Gw = geometric_ * w;
+  const BeamVector Gw = geometric_ * w;
   const double g = 0.5 * w.dot(Gw), e = w[2] + g;
-  Eigen::MatrixXd h = stiffness_ + axial_stiffness_ * (e * geometric_ + Gw * Gw.transpose());
+  BeamMatrix h = stiffness_ + axial_stiffness_ * (e * geometric_ + Gw * Gw.transpose());
   h.col(2) += axial_stiffness_ * Gw;
   h.row(2) += axial_stiffness_ * Gw.transpose();
   return h;

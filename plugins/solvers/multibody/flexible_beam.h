@@ -32,8 +32,8 @@
 namespace tdsim::multibody {
 
 struct BeamInertia {
-  Eigen::MatrixXd mass;     // n x n, M_q
-  Eigen::VectorXd forces;   // n, k_q (quadratic velocity terms)
+  BeamMatrix mass;     // n x n, M_q
+  BeamVector forces;   // n, k_q (quadratic velocity terms)
 };
 
 class FlexibleBeam {
@@ -47,8 +47,8 @@ class FlexibleBeam {
   double mass() const { return modes_->mass(); }
   const BeamModes& modes() const { return *modes_; }
   const M3<double>& a_ref() const { return a_ref_; }
-  const Eigen::MatrixXd& stiffness() const { return stiffness_; }  // H x H, modal
-  const Eigen::MatrixXd& damping() const { return damping_; }      // H x H, structural
+  const BeamMatrix& stiffness() const { return stiffness_; }  // H x H, modal
+  const BeamMatrix& damping() const { return damping_; }      // H x H, structural
 
   M3<double> orientation(const double* q) const;
   // Mass matrix and quadratic-velocity forces at (q, qd).
@@ -57,7 +57,7 @@ class FlexibleBeam {
   void add_own_forces(const double* q, const double* qd, double* f) const;
   double strain_energy(const double* q) const;
   // d^2 U / dw^2 at q (H x H): the modal stiffness plus the geometric terms.
-  Eigen::MatrixXd elastic_hessian(const double* q) const;
+  BeamMatrix elastic_hessian(const double* q) const;
   // k_a = EA / L (with the connections' compensation), N/m.
   double axial_stiffness() const { return axial_stiffness_; }
   // Adds -scale * d(gravity forces)/dq to D (n x n): the weight's generalised forces turn
@@ -73,14 +73,14 @@ class FlexibleBeam {
  private:
   std::shared_ptr<const BeamModes> modes_;
   M3<double> a_ref_;
-  Eigen::MatrixXd stiffness_, damping_;
-  Eigen::MatrixXd geometric_;   // G, H x H
+  BeamMatrix stiffness_, damping_;
+  BeamMatrix geometric_;        // G, H x H
   double axial_stiffness_ = 0.0;  // k_a
   double weight_per_length_;
   // Invariants that do not depend on w.
-  Eigen::MatrixXd sum_m_phi_;   // 3 x H
-  Eigen::MatrixXd mww_;         // H x H
-  Eigen::MatrixXd sum_j_psi_;   // 3 x H
+  ModeRows sum_m_phi_;          // 3 x H
+  BeamMatrix mww_;              // H x H
+  ModeRows sum_j_psi_;          // 3 x H
   Eigen::Vector3d sum_j_;       // 3
 };
 

@@ -151,7 +151,7 @@ void SystemAssembly::evaluate_beams(const double* x, const double* v) {
     own_[i].setZero();
     b.add_own_forces(x + o, v + o, own_[i].data());
     // Artificial external damping, mass proportional.
-    own_[i] -= model_.external_damping * (damping_mass(i) * relative_velocity(v, o, b.size()));
+    add_external_damping(i, v, -1.0, own_[i]);
     // Turning at the reference spin, a bent beam keeps its shape in space by node-2
     // displacements and rotations that turn backwards in its frame at that rate; the
     // structural damping acts on the modal rates relative to that.
@@ -247,7 +247,8 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     if (i == nb - 1 && bit_contact_ >= 0)
       for (int k = 0; k < 12; ++k) Q[k] += contact_q_[bit_contact_][k];
     Eigen::Map<Eigen::VectorXd> R(residual_.data() + o, ni);
-    R = inertia_[i].mass * Eigen::Map<const Eigen::VectorXd>(a + o, ni) + inertia_[i].forces - Q;
+    R.noalias() = inertia_[i].mass * Eigen::Map<const Eigen::VectorXd>(a + o, ni);
+    R += inertia_[i].forces - Q;
     if (i == 0) {
       for (int k = 0; k < 6; ++k) {
         top_reaction_[k] = R[k];
@@ -256,7 +257,9 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     }
     if (!matrix) continue;
     Eigen::MatrixXd& D = diag_[i];
-    D = alpha_m * inertia_[i].mass + beta_v * model_.external_damping * damping_mass(i);
+    D = alpha_m * inertia_[i].mass;
+    if (damping_reference_.empty()) D += (beta_v * model_.external_damping) * inertia_[i].mass;
+    else D.topLeftCorner(6, 6) += (beta_v * model_.external_damping) * inertia_[i].mass.topLeftCorner(6, 6);
     D.block(6, 6, H, H) += beta_v * b.damping() + beta_x * b.elastic_hessian(x_eval_ + o);
     if (!damping_reference_.empty()) D.block(6, 6, H, H) -= beta_x * damping_reference_[o + 5] * (b.damping() * spin_shift(H));
     b.add_gravity_stiffness(x_eval_ + o, beta_x, D);
@@ -317,6 +320,18 @@ void SystemAssembly::evaluate(const double* x, const double* v, const double* a,
   }
 }
 
+void SystemAssembly::add_external_damping(int beam, const double* v, double sign, Eigen::VectorXd& out) const {
+  const int o = model_.offsets[beam], n = model_.beams[beam].size();
+  const double c = sign * model_.external_damping;
+  const Eigen::Map<const Eigen::VectorXd> vb(v + o, n);
+  if (damping_reference_.empty()) {
+    out.noalias() += c * (inertia_[beam].mass * vb);
+    return;
+  }
+  const Eigen::Matrix<double, 6, 1> rel = vb.head<6>() - Eigen::Map<const Eigen::VectorXd>(damping_reference_.data() + o, 6);
+  out.head<6>().noalias() += c * (inertia_[beam].mass.topLeftCorner<6, 6>() * rel);
+}
+
 double SystemAssembly::kinetic_energy(const double* v) const {
   double e = 0.0;  // fixed order
   for (int i = 0; i < model_.beam_count(); ++i) {
@@ -336,8 +351,8 @@ double SystemAssembly::force_residual(const double* v) const {
   double r = 0.0;
   for (int i = 0; i < model_.beam_count(); ++i) {
     const int o = model_.offsets[i];
-    const Eigen::VectorXd damp =
-        model_.external_damping * (damping_mass(i) * relative_velocity(v, o, model_.beams[i].size()));
+    Eigen::VectorXd damp = Eigen::VectorXd::Zero(model_.beams[i].size());
+    add_external_damping(i, v, 1.0, damp);
     if (i > 0) {
       const double f = Eigen::Vector3d(forces_[o] + damp[0], forces_[o + 1] + damp[1], forces_[o + 2] + damp[2]).norm();
       const double mo =

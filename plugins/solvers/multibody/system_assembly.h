@@ -110,17 +110,9 @@ class SystemAssembly {
     s(1, 0) = s(4, 3) = -1.0;
     return s;
   }
-  Eigen::MatrixXd damping_mass(int beam) const {
-    if (damping_reference_.empty()) return inertia_[beam].mass;
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(inertia_[beam].mass.rows(), inertia_[beam].mass.cols());
-    m.topLeftCorner(6, 6) = inertia_[beam].mass.topLeftCorner(6, 6);
-    return m;
-  }
-  Eigen::VectorXd relative_velocity(const double* v, int offset, int size) const {
-    Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(v + offset, size);
-    if (!damping_reference_.empty()) r -= Eigen::Map<const Eigen::VectorXd>(damping_reference_.data() + offset, size);
-    return r;
-  }
+  // out += sign * c_ext M v (relative to the damping reference, on the frames only when
+  // there is one), with no allocation.
+  void add_external_damping(int beam, const double* v, double sign, Eigen::VectorXd& out) const;
 };
 
 }  // namespace tdsim::multibody
