@@ -80,7 +80,7 @@ const tdsim_param_spec kParams[] = {
     number("initial_step", "s", 1e-3, 1e-9, 10.0, "first time step"),
     number("max_step", "s", 0.2, 1e-9, 10.0, "largest time step"),
     number("min_step", "s", 1e-7, 1e-12, 10.0, "smallest time step before giving up"),
-    number("newton_tol", "m", 1e-8, 1e-15, 1.0, "Newton converged when no coordinate moves more than this"),
+    number("newton_tol", "m", 1e-7, 1e-15, 1.0, "Newton converged when no coordinate moves more than this"),
     {"max_newton_iterations", TDSIM_PARAM_INTEGER, "", 10, 1, 100, nullptr, nullptr, "Newton iterations per step"},
 };
 

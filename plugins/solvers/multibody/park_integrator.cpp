@@ -212,6 +212,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     const double hs = std::min(h, opt_.max_time - t + 1e-12);
     if (!step(hs)) {
       ++rep.rejected;
+      rep.newton_iterations += last_iterations_;
       h *= 0.5;
       easy = 0;
       // Restart from the last accepted state (the history of the old step size is void).
@@ -254,7 +255,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
       rep.converged = true;
       break;
     }
-    if (last_iterations_ <= 4) {
+    if (last_iterations_ <= 6) {
       if (++easy >= 3 && h < opt_.max_step) {
         h = std::min(2.0 * h, opt_.max_step);
         easy = 0;

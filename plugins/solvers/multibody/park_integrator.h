@@ -10,7 +10,7 @@
 // BDF2 (x^ = (4 x_n - x_{n-1}) / 3, beta = 2 h / 3), then Park; the same restart after
 // every change of the step size. Step control: a Newton failure (no convergence,
 // non-finite values, a singular matrix) retries the step with h / 2; after a run of easy
-// steps (3 in a row with <= 4 iterations) h doubles up to h_max. The Newton matrix is
+// steps (3 in a row with <= 6 iterations) h doubles up to h_max. The Newton matrix is
 // refreshed at the first iteration of a step and whenever a correction is not at least
 // five times smaller than the one before (modified Newton); a correction that raises the
 // residual norm is watched (a Newton step from the trial point, with its Jacobian, is
@@ -36,7 +36,10 @@ struct IntegratorOptions {
   double initial_step = 1e-3;    // s
   double min_step = 1e-7;        // s
   double max_step = 0.2;         // s
-  double newton_tolerance = 1e-8;  // m (or rad): largest position correction at convergence
+  // m (or rad): largest position correction at convergence. 1e-7: at 1e-8 a third of the
+  // steps of erd-10km stalled at the roundoff floor (positions of 1e4 m through stiffnesses
+  // of 1e9 N/m) and failed; the rest test, not this, sets the equilibrium's accuracy.
+  double newton_tolerance = 1e-7;
   int max_newton_iterations = 10;
   double kinetic_energy_tolerance = 1.0;  // J
   double residual_tolerance = 1.0;        // N
@@ -58,7 +61,7 @@ struct IntegrationReport {
   bool failed = false;      // numerical failure
   std::string message;
   double time = 0.0;
-  long steps = 0, newton_iterations = 0, rejected = 0;
+  long steps = 0, newton_iterations = 0, rejected = 0;  // iterations of rejected steps included
   double kinetic_energy = 0.0, residual = 0.0;
   std::vector<std::vector<double>> history;  // time, kinetic energy, residual
   double hook_spread = 0.0, torque_spread = 0.0;  // steady motion: variation over the window
