@@ -18,6 +18,22 @@ target_include_directories(tdsim_multibody_model PUBLIC "${CMAKE_CURRENT_SOURCE_
 target_link_libraries(tdsim_multibody_model PUBLIC tdsim::tdsim Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(tdsim_multibody_model PRIVATE ${TDSIM_WARNING_FLAGS})
 set_target_properties(tdsim_multibody_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The engine's inner loops (dual numbers of 6 to 18 derivatives, 12 x 12 blocks) run 13 %
+# faster with AVX2 and FMA (erd-10km rotary drilling, three-step, 1 thread: 30.6 s against
+# 26.6 s, the same iterations). Used when the build machine has them (the program is built
+# where it runs); the engine's Eigen types never cross the plugin seam (tdsim/vec3.h), so
+# the rest of the build need not match. PUBLIC: the engine's tests share its Eigen types.
+option(TDSIM_MULTIBODY_AVX2 "Build the multibody engine for AVX2 and FMA when the build machine has them" ON)
+if(TDSIM_MULTIBODY_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        TDSIM_HOST_HAS_AVX2_FMA)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(TDSIM_HOST_HAS_AVX2_FMA)
+    target_compile_options(tdsim_multibody_model PUBLIC -mavx2 -mfma)
+  endif()
+endif()
 # Step 1 of the three-step algorithm: the static chain (its folder is configured after
 # this one; the target name resolves at generate time).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/../static-chain/static_chain_solver.h")

@@ -168,6 +168,10 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     set_rigid_motion(model, x, op.axial_velocity(), op.angular_velocity(), v);
     sys.set_damping_reference(v);
     integrator.steady_motion = true;
+    // Steady motion ends when the top reactions stop varying, so the path matters: with
+    // the steps growing after 6 iterations they grew into failures and back (the curved
+    // test case's first-way rotary drilling: 8085 steps, 1914 rejected, against 737, 114).
+    integrator.easy_iterations = 4;
   }
   ParkIntegrator park(sys, *solver, integrator);
   IntegrationReport rep = park.run(x, v, ctx.progress);

@@ -123,6 +123,7 @@ bool ParkIntegrator::step(double h) {
     }
     for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
     if (refresh && !solver_.factor(sys_.values().data())) break;
+    if (refresh) matrix_beta_ = beta;
     if (!solver_.solve(rhs_.data())) break;
     double dmax = 0.0;
     bool ok = true;
@@ -255,7 +256,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
       rep.converged = true;
       break;
     }
-    if (last_iterations_ <= 6) {
+    if (last_iterations_ <= opt_.easy_iterations) {
       if (++easy >= 3 && h < opt_.max_step) {
         h = std::min(2.0 * h, opt_.max_step);
         easy = 0;

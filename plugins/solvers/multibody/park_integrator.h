@@ -10,7 +10,7 @@
 // BDF2 (x^ = (4 x_n - x_{n-1}) / 3, beta = 2 h / 3), then Park; the same restart after
 // every change of the step size. Step control: a Newton failure (no convergence,
 // non-finite values, a singular matrix) retries the step with h / 2; after a run of easy
-// steps (3 in a row with <= 6 iterations) h doubles up to h_max. The Newton matrix is
+// steps (3 in a row with <= easy_iterations) h doubles up to h_max. The Newton matrix is
 // refreshed at the first iteration of a step and whenever a correction is not at least
 // five times smaller than the one before (modified Newton); a correction that raises the
 // residual norm is watched (a Newton step from the trial point, with its Jacobian, is
@@ -41,6 +41,9 @@ struct IntegratorOptions {
   // of 1e9 N/m) and failed; the rest test, not this, sets the equilibrium's accuracy.
   double newton_tolerance = 1e-7;
   int max_newton_iterations = 10;
+  // A step converged in at most this many iterations is easy; after 3 easy steps in a row
+  // h doubles. 6: with 4 the steps of erd-10km grew too rarely (25 % more iterations).
+  int easy_iterations = 6;
   double kinetic_energy_tolerance = 1.0;  // J
   double residual_tolerance = 1.0;        // N
   double max_time = 120.0;                // s of simulated time
@@ -93,6 +96,7 @@ class ParkIntegrator {
   std::vector<double> a_, xhat_, vhat_, x_, v_, rhs_, step_;
   int order_ = 0;  // number of past states available (1..3)
   int last_iterations_ = 0;
+  double matrix_beta_ = -1.0;  // beta of the factored matrix
   // Steady motion: whether the window ending now is steady (updates the report's spreads).
   bool steady(double t, IntegrationReport& rep);
   std::vector<std::array<double, 4>> window_;  // t, hook load, surface torque, kinetic energy

@@ -182,16 +182,25 @@ void SystemAssembly::evaluate_connections(const double* x, const double* v, bool
       conn_[j] = multibody::connection_loads<double>(p, a.a_ref(), a.length(), b.a_ref(), x + oa, v + oa, x + ob, v + ob);
       continue;
     }
-    using D = Dual<18>;
+    // The element sees r_a and r_b only as r_b - r_a (and their rates likewise), so the
+    // derivatives by beam a's origin are minus those by beam b's: 15 seeds, not 18.
+    // Slots: beam a's coordinates 3..11 at 0..8, beam b's 0..5 at 9..14.
+    using D = Dual<15>;
     D xa[12], va[12], xb[6], vb[6];
-    seed(xa, va, x + oa, v + oa, 12, 0, beta_x, beta_v);
-    seed(xb, vb, x + ob, v + ob, 6, 12, beta_x, beta_v);
+    for (int k = 0; k < 3; ++k) {
+      xa[k] = D(x[oa + k]);
+      va[k] = D(v[oa + k]);
+    }
+    seed(xa + 3, va + 3, x + oa + 3, v + oa + 3, 9, 0, beta_x, beta_v);
+    seed(xb, vb, x + ob, v + ob, 6, 9, beta_x, beta_v);
     const ConnectionLoads<D> L = multibody::connection_loads<D>(p, a.a_ref(), a.length(), b.a_ref(), xa, va, xb, vb);
     ConnectionLoads<double>& out = conn_[j];
+    Eigen::Matrix<double, 18, 18>& J = conn_jac_[j];
     for (int i = 0; i < 18; ++i) {
       const D& q = i < 12 ? L.qa[i] : L.qb[i - 12];
       (i < 12 ? out.qa[i] : out.qb[i - 12]) = q.v;
-      for (int k = 0; k < 18; ++k) conn_jac_[j](i, k) = q.d[k];
+      for (int k = 0; k < 3; ++k) J(i, k) = -q.d[9 + k];
+      for (int k = 0; k < 15; ++k) J(i, 3 + k) = q.d[k];
     }
     for (int i = 0; i < 3; ++i) {
       out.force[i] = L.force[i].v;
