@@ -73,62 +73,74 @@ std::vector<WallContact> wall_contacts(const SystemAssembly& sys) {
 
 void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& contacts,
                        const std::vector<double>& x, const std::vector<double>& dx, double alpha,
-                       std::vector<double>& out) {
+                       std::vector<double>& out, int threads) {
   const int n = static_cast<int>(x.size());
   const int nb = m.beam_count();
-  for (int i = 0; i < n; ++i) out[i] = x[i] + alpha * dx[i];
-  // Nodes on the wall: the shift that takes the linear position back to the linear
-  // distance from the centreline (a second-order correction normal to the hole axis).
-  std::vector<V3<double>> shift(nb + 1, V3<double>{0.0, 0.0, 0.0});
-  for (const WallContact& c : contacts) {
-    // The held top never touches; the bit (node 2 of the last beam) keeps its linear step.
-    if (c.node <= 0 || c.node >= nb) continue;
-    const WellPoint wp = m.env.well->at(c.md);
-    const V3<double> old_position = node_position(m, x, c.node);
-    const V3<double> before = normal_part(sub(old_position, wp.position), wp.tangent);
-    const double r = norm3(before);
-    if (!(r > 1e-9)) continue;
-    const int o = m.offsets[c.node];
-    const V3<double> moved{out[o], out[o + 1], out[o + 2]};
-    const V3<double> after = normal_part(sub(moved, wp.position), wp.tangent);
-    const double r_after = norm3(after);
-    if (!(r_after > 1e-9)) continue;
-    const double r_target = r + dot(sub(moved, old_position), scale(1.0 / r, before));
-    shift[c.node] = scale(r_target / r_after - 1.0, after);
-    for (int k = 0; k < 3; ++k) out[o + k] += shift[c.node][k];
-  }
-  // Node 2 of every beam: the old offset plus its linear change (by central differences:
-  // the error h^2 |d theta|^2 is far below the step's own second order), plus the shift
-  // of the next node less that of its own frame origin.
+  const int nc = static_cast<int>(contacts.size());
   const double h = 1e-4;
+  std::vector<V3<double>> shift(nb + 1, V3<double>{0.0, 0.0, 0.0});
   std::vector<double> xp(n), xm(n);  // x +- h dx
-  for (int i = 0; i < n; ++i) {
-    xp[i] = x[i] + h * dx[i];
-    xm[i] = x[i] - h * dx[i];
-  }
-  for (int b = 0; b < nb; ++b) {
-    const FlexibleBeam& beam = m.beams[b];
-    const int o = m.offsets[b];
-    const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, &xp[o]), node2_offset(beam, &xm[o])));
-    V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
-    target = add(target, sub(shift[b + 1], shift[b]));
-    double* q = out.data() + o;
-    const V3<double> u = mul_t(beam.orientation(q), target);
-    q[6] = u[0];
-    q[7] = u[1];
-    q[8] = u[2] - beam.length();
-  }
-  // Node 2's elastic rotation w[3..5] of every beam with a connection below it: whatever
-  // gives the connection its old rotation plus the linear change.
-  for (int b = 0; b + 1 < nb; ++b) {
-    const int oa = m.offsets[b], ob = m.offsets[b + 1];
-    const V3<double> rate =
-        scale(0.5 / h, sub(connection_rotation(m, &xp[oa], &xp[ob], b), connection_rotation(m, &xm[oa], &xm[ob], b)));
-    const V3<double> target = add(connection_rotation(m, x.data() + oa, x.data() + ob, b), scale(alpha, rate));
-    // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
-    const M3<double> r2 = mul(m.beams[b + 1].orientation(out.data() + ob), transposed(rotation_with_small_vector(target)));
-    const V3<double> p = cayley_vector(mul_tn(m.beams[b].orientation(out.data() + oa), r2));
-    for (int k = 0; k < 3; ++k) out[oa + 9 + k] = p[k];
+  // Every loop below touches each beam's own coordinates only (a node on the wall is one
+  // beam's frame origin): work-shared, the same numbers on any number of threads.
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      out[i] = x[i] + alpha * dx[i];
+      xp[i] = x[i] + h * dx[i];
+      xm[i] = x[i] - h * dx[i];
+    }
+    // Nodes on the wall: the shift that takes the linear position back to the linear
+    // distance from the centreline (a second-order correction normal to the hole axis).
+#pragma omp for schedule(static)
+    for (int k = 0; k < nc; ++k) {
+      const WallContact& c = contacts[k];
+      // The held top never touches; the bit (node 2 of the last beam) keeps its linear step.
+      if (c.node <= 0 || c.node >= nb) continue;
+      const WellPoint wp = m.env.well->at(c.md);
+      const V3<double> old_position = node_position(m, x, c.node);
+      const V3<double> before = normal_part(sub(old_position, wp.position), wp.tangent);
+      const double r = norm3(before);
+      if (!(r > 1e-9)) continue;
+      const int o = m.offsets[c.node];
+      const V3<double> moved{out[o], out[o + 1], out[o + 2]};
+      const V3<double> after = normal_part(sub(moved, wp.position), wp.tangent);
+      const double r_after = norm3(after);
+      if (!(r_after > 1e-9)) continue;
+      const double r_target = r + dot(sub(moved, old_position), scale(1.0 / r, before));
+      shift[c.node] = scale(r_target / r_after - 1.0, after);
+      for (int i = 0; i < 3; ++i) out[o + i] += shift[c.node][i];
+    }
+    // Node 2 of every beam: the old offset plus its linear change (by central differences:
+    // the error h^2 |d theta|^2 is far below the step's own second order), plus the shift
+    // of the next node less that of its own frame origin.
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb; ++b) {
+      const FlexibleBeam& beam = m.beams[b];
+      const int o = m.offsets[b];
+      const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, &xp[o]), node2_offset(beam, &xm[o])));
+      V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
+      target = add(target, sub(shift[b + 1], shift[b]));
+      double* q = out.data() + o;
+      const V3<double> u = mul_t(beam.orientation(q), target);
+      q[6] = u[0];
+      q[7] = u[1];
+      q[8] = u[2] - beam.length();
+    }
+    // Node 2's elastic rotation w[3..5] of every beam with a connection below it: whatever
+    // gives the connection its old rotation plus the linear change (reads the frames only).
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb - 1; ++b) {
+      const int oa = m.offsets[b], ob = m.offsets[b + 1];
+      const V3<double> rate = scale(
+          0.5 / h, sub(connection_rotation(m, &xp[oa], &xp[ob], b), connection_rotation(m, &xm[oa], &xm[ob], b)));
+      const V3<double> target = add(connection_rotation(m, x.data() + oa, x.data() + ob, b), scale(alpha, rate));
+      // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
+      const M3<double> r2 =
+          mul(m.beams[b + 1].orientation(out.data() + ob), transposed(rotation_with_small_vector(target)));
+      const V3<double> p = cayley_vector(mul_tn(m.beams[b].orientation(out.data() + oa), r2));
+      for (int i = 0; i < 3; ++i) out[oa + 9 + i] = p[i];
+    }
   }
 }
 

@@ -34,9 +34,10 @@ struct WallContact {
 // The nodes touching the wall in the last evaluation of sys.
 std::vector<WallContact> wall_contacts(const SystemAssembly& sys);
 
-// out = x + alpha dx, then corrected as above (out may not alias x).
+// out = x + alpha dx, then corrected as above (out may not alias x); on threads threads,
+// with the same result on any number.
 void consistent_update(const MultibodyModel& model, const std::vector<WallContact>& contacts,
                        const std::vector<double>& x, const std::vector<double>& dx, double alpha,
-                       std::vector<double>& out);
+                       std::vector<double>& out, int threads = 1);
 
 }  // namespace tdsim::multibody

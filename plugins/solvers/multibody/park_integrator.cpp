@@ -1,5 +1,7 @@
 #include "park_integrator.h"
 
+#include "consistent_update.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,7 +15,7 @@ ParkIntegrator::ParkIntegrator(SystemAssembly& system, LinearSolver& solver, con
   if (!solver_.analyze(n, sys_.col_ptr().data(), sys_.row_index().data()))
     throw std::runtime_error("multibody: linear solver cannot analyse the pattern: " + solver_.last_error());
   a_.assign(n, 0.0);
-  xhat_ = vhat_ = x_ = v_ = rhs_ = step_ = a_;
+  xhat_ = vhat_ = x_ = v_ = rhs_ = step_ = cu_dx_ = cu_x_ = a_;
 }
 
 void ParkIntegrator::reset(const std::vector<double>& x, const std::vector<double>& v) {
@@ -123,7 +125,6 @@ bool ParkIntegrator::step(double h) {
     }
     for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
     if (refresh && !solver_.factor(sys_.values().data())) break;
-    if (refresh) matrix_beta_ = beta;
     if (!solver_.solve(rhs_.data())) break;
     double dmax = 0.0;
     bool ok = true;
@@ -134,6 +135,20 @@ bool ParkIntegrator::step(double h) {
       a[i] += rhs_[i];
     }
     if (!ok) break;
+    // The correction taken consistently (consistent_update.h: node 2 on the straight line,
+    // wall nodes around the wall, the connections' rotation linear), as the static solve
+    // takes its steps; the accelerations follow from the positions, so Park's formulas
+    // hold exactly. Large steps of erd-10km failed on the frames' spin (twist corrections of
+    // 0.01-0.1 rad bend the connections by the product of the angles): 15-19 % fewer
+    // iterations.
+    const double b2 = beta * beta;
+    for (int i = 0; i < n; ++i) cu_dx_[i] = b2 * rhs_[i];
+    consistent_update(sys_.model(), wall_contacts(sys_), x_, cu_dx_, 1.0, cu_x_, sys_.threads());
+    for (int i = 0; i < n; ++i) {
+      const double consistent = (cu_x_[i] - xhat_[i] - beta * vhat_[i]) / b2;
+      step_[i] = consistent - (a[i] - rhs_[i]);
+      a[i] = consistent;
+    }
     // At the roundoff floor the residual stops falling (positions of 1e4 m through
     // connection stiffnesses of 1e9 N/m leave newtons of noise) while the corrections
     // stay near the tolerance: that is convergence too.

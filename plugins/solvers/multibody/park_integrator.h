@@ -12,8 +12,9 @@
 // non-finite values, a singular matrix) retries the step with h / 2; after a run of easy
 // steps (3 in a row with <= easy_iterations) h doubles up to h_max. The Newton matrix is
 // refreshed at the first iteration of a step and whenever a correction is not at least
-// five times smaller than the one before (modified Newton); a correction that raises the
-// residual norm is watched (a Newton step from the trial point, with its Jacobian, is
+// five times smaller than the one before (modified Newton). Each correction is taken as a
+// consistent update (consistent_update.h), the accelerations following from the positions.
+// A correction that raises the residual norm is watched (a Newton step from the trial point, with its Jacobian, is
 // taken before judging it: a contact the full step closes is invisible to the Jacobian of
 // the open side), and if that does not lower the norm below the best, halved from the best
 // point, up to four times (a contact at first touch would otherwise make Newton jump
@@ -96,7 +97,7 @@ class ParkIntegrator {
   std::vector<double> a_, xhat_, vhat_, x_, v_, rhs_, step_;
   int order_ = 0;  // number of past states available (1..3)
   int last_iterations_ = 0;
-  double matrix_beta_ = -1.0;  // beta of the factored matrix
+  std::vector<double> cu_dx_, cu_x_;  // the consistent update's step and result
   // Steady motion: whether the window ending now is steady (updates the report's spreads).
   bool steady(double t, IntegrationReport& rep);
   std::vector<std::array<double, 4>> window_;  // t, hook load, surface torque, kinetic energy

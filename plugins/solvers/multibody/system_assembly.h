@@ -25,6 +25,7 @@ class SystemAssembly {
   SystemAssembly(const MultibodyModel& model, int threads);
 
   int size() const { return model_.size(); }
+  int threads() const { return threads_; }
   const MultibodyModel& model() const { return model_; }
   // CSC pattern of the Newton matrix (rows sorted within each column).
   const std::vector<int>& col_ptr() const { return col_ptr_; }

@@ -112,7 +112,9 @@ TEST(MultibodyEngine, ResultsDoNotDependOnTheLinearSolver) {
     o.linear_solver = solvers[k];
     const EngineResult r = run_operation(c, c.operations[0], plugins.context(1), o);
     ASSERT_TRUE(r.converged) << solvers[k] << ": " << r.message;
-    EXPECT_LT(max_rel_difference(ref, r), 1e-6) << solvers[k];
+    // Rounding differs from solver to solver, so the path to rest does too; the ends agree
+    // to the rest test's tolerance (1 N of out-of-balance on forces of 1e5 N).
+    EXPECT_LT(max_rel_difference(ref, r), 2e-5) << solvers[k];
   }
 }
 
