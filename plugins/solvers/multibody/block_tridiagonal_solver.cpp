@@ -61,32 +61,50 @@ void BlockTridiagonalSolver::eliminate_up(int first, int last) {
     lu_[i].compute(pivot_[i]);
     coupling_[i] = lu_[i].solve(Block::Identity(sizes_[i], sizes_[i]).leftCols(6));
     const Eigen::Matrix<double, 6, 6> w = coupling_[i].topRows(6);
-    pivot_[i - 1].noalias() -= sys_.upper_block(i - 1).leftCols(6) * (w * sys_.lower_block(i - 1).topRows(6));
+    const Block update = sys_.upper_block(i - 1).leftCols(6) * (w * sys_.lower_block(i - 1).topRows(6));
+    // The middle block is the upper half's too: its part from below waits for the join.
+    if (i - 1 > first) pivot_[i - 1] -= update;
+    else into_middle_from_below_ = update;
   }
+}
+
+double BlockTridiagonalSolver::row_sum_norm(int first, int last) const {
+  double norm = 0.0;
+  for (int i = first; i < last; ++i) {
+    Vec rows = sys_.diagonal_block(i).cwiseAbs().rowwise().sum();
+    if (i + 1 < nb_) rows += sys_.upper_block(i).cwiseAbs().rowwise().sum();
+    if (i > 0) rows += sys_.lower_block(i - 1).cwiseAbs().rowwise().sum();
+    norm = std::max(norm, rows.maxCoeff());
+  }
+  return norm;
 }
 
 bool BlockTridiagonalSolver::factor(const double* values) {
   values_ = values;
   fallback_factored_ = false;
-  for (int i = 0; i < nb_; ++i) pivot_[i] = sys_.diagonal_block(i);
   into_middle_from_above_.setZero();
   const int m = middle_;
+  double norm_upper = 0.0, norm_lower = 0.0;  // infinity norm of A, for the residual test
 #pragma omp parallel sections num_threads(2) if (threads_ > 1)
   {
 #pragma omp section
-    eliminate_down(0, m);
+    {
+      for (int i = 0; i < m; ++i) pivot_[i] = sys_.diagonal_block(i);
+      eliminate_down(0, m);
+      norm_upper = row_sum_norm(0, m + 1);
+    }
 #pragma omp section
-    eliminate_up(m, nb_ - 1);
+    {
+      for (int i = m + 1; i < nb_; ++i) pivot_[i] = sys_.diagonal_block(i);
+      eliminate_up(m, nb_ - 1);
+      norm_lower = row_sum_norm(m + 1, nb_);
+    }
   }
+  pivot_[m] = sys_.diagonal_block(m);
+  if (m < nb_ - 1) pivot_[m] -= into_middle_from_below_;
   pivot_[m].topLeftCorner(6, 6) -= into_middle_from_above_;
   lu_[m].compute(pivot_[m]);
-  norm_ = 0.0;  // infinity norm of A, for the residual test
-  for (int i = 0; i < nb_; ++i) {
-    Vec rows = sys_.diagonal_block(i).cwiseAbs().rowwise().sum();
-    if (i + 1 < nb_) rows += sys_.upper_block(i).cwiseAbs().rowwise().sum();
-    if (i > 0) rows += sys_.lower_block(i - 1).cwiseAbs().rowwise().sum();
-    norm_ = std::max(norm_, rows.maxCoeff());
-  }
+  norm_ = std::max(norm_upper, norm_lower);
   return true;
 }
 
@@ -131,6 +149,7 @@ void BlockTridiagonalSolver::solve_blocks(double* x) const {
 
 void BlockTridiagonalSolver::multiply(const double* x, double* y) const {
   using CMap = Eigen::Map<const Eigen::VectorXd>;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (int i = 0; i < nb_; ++i) {
     Eigen::Map<Eigen::VectorXd> yi(y + offsets_[i], sizes_[i]);
     yi.noalias() = sys_.diagonal_block(i) * CMap(x + offsets_[i], sizes_[i]);

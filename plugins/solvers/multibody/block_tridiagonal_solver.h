@@ -46,6 +46,7 @@ class BlockTridiagonalSolver : public LinearSolver {
   void eliminate_up(int first, int last);    // blocks last..first+1 into first
   void solve_blocks(double* x) const;
   void multiply(const double* x, double* y) const;  // y = A x from the blocks
+  double row_sum_norm(int first, int last) const;   // of the block rows first..last-1
 
   const SystemAssembly& sys_;
   int threads_;
@@ -63,6 +64,7 @@ class BlockTridiagonalSolver : public LinearSolver {
   std::vector<Coupling> coupling_;
   std::vector<Block> pivot_;             // the Schur-complemented diagonal blocks
   Eigen::Matrix<double, 6, 6> into_middle_from_above_;
+  Block into_middle_from_below_;          // U_m W_(m+1)[0:6] Lr_m
   double norm_ = 0.0;                    // infinity norm of the matrix
   mutable std::vector<Vec> partial_;     // S_i^-1 g_i, T_i^-1 h_i of the solve
   mutable std::vector<double> work_, residual_, rhs_;
