@@ -126,27 +126,25 @@ bool ParkIntegrator::step(double h) {
     for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
     if (refresh && !solver_.factor(sys_.values().data())) break;
     if (!solver_.solve(rhs_.data())) break;
+    // The correction dx = beta^2 da taken consistently (consistent_update.h: node 2 on the
+    // straight line, wall nodes around the wall, the connections' rotation linear), as the
+    // static solve takes its steps; the accelerations follow from the positions, so Park's
+    // formulas hold exactly. Large steps of erd-10km failed on the frames' spin (twist
+    // corrections of 0.01-0.1 rad bend the connections by the product of the angles):
+    // 15-19 % fewer iterations.
+    const double b2 = beta * beta;
     double dmax = 0.0;
     bool ok = true;
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(rhs_[i])) ok = false;
-      dmax = std::max(dmax, std::abs(beta * beta * rhs_[i]));
-      step_[i] = rhs_[i];
-      a[i] += rhs_[i];
+      cu_dx_[i] = b2 * rhs_[i];
+      dmax = std::max(dmax, std::abs(cu_dx_[i]));
     }
     if (!ok) break;
-    // The correction taken consistently (consistent_update.h: node 2 on the straight line,
-    // wall nodes around the wall, the connections' rotation linear), as the static solve
-    // takes its steps; the accelerations follow from the positions, so Park's formulas
-    // hold exactly. Large steps of erd-10km failed on the frames' spin (twist corrections of
-    // 0.01-0.1 rad bend the connections by the product of the angles): 15-19 % fewer
-    // iterations.
-    const double b2 = beta * beta;
-    for (int i = 0; i < n; ++i) cu_dx_[i] = b2 * rhs_[i];
     consistent_update(sys_.model(), wall_contacts(sys_), x_, cu_dx_, 1.0, cu_x_, sys_.threads());
     for (int i = 0; i < n; ++i) {
       const double consistent = (cu_x_[i] - xhat_[i] - beta * vhat_[i]) / b2;
-      step_[i] = consistent - (a[i] - rhs_[i]);
+      step_[i] = consistent - a[i];
       a[i] = consistent;
     }
     // At the roundoff floor the residual stops falling (positions of 1e4 m through
