@@ -211,6 +211,31 @@ TEST(BadInputControl, BaseCasePasses) {
   EXPECT_EQ(check.status, 0) << check.err;
 }
 
+// A linear solver is looked up when the multibody engine runs (plugins may come from out
+// of tree), so `check` cannot see an unknown one; `run` names the file, the line and the key.
+TEST(BadInputAtRun, UnknownLinearSolverOfTheMultibodyEngine) {
+  const fs::path file = work_dir() / "unknown_linear_solver.yaml";
+  {
+    std::ofstream out(file);
+    out << base_with({{17, "  - {name: trip out, type: trip_out, speed: \"0.3 m/s\"}"},
+                      {18, ""},
+                      {19, ""},
+                      {20, ""},
+                      {22, "  engines: [multibody]"},
+                      {23, "  multibody: {beams_per_joint: 0.2, linear_solver: no-such-solver}"}});
+  }
+  const fs::path out_dir = work_dir() / "unknown_linear_solver.out";
+  fs::remove_all(out_dir);
+  const Outcome run =
+      run_program({"run", file.string(), "--out", out_dir.string(), "--quiet"}, work_dir() / "unknown_linear_solver.err");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_EQ(line_count(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find(file.string() + ":23"), std::string::npos) << "no file and line in: " << run.err;
+  EXPECT_NE(run.err.find("models.multibody.linear_solver"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("block-tridiagonal"), std::string::npos) << "the choices are not named: " << run.err;
+  EXPECT_FALSE(fs::exists(out_dir / "summary.json"));
+}
+
 TEST(BadInputControl, MissingCaseFile) {
   const fs::path file = work_dir() / "does-not-exist.yaml";
   const Outcome check = run_program({"check", file.string()}, work_dir() / "missing.check.err");

@@ -131,7 +131,17 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     if (!fallback) fallback = make_eigen_sparse_solver();
     solver = std::make_unique<BlockTridiagonalSolver>(sys, ctx.threads, std::move(fallback));
   } else {
-    solver = plugin_solver(opt.linear_solver);
+    try {
+      solver = plugin_solver(opt.linear_solver);
+    } catch (const InputError& e) {
+      // One line naming the file, the key and its line, with what is there to choose.
+      int line = 0;
+      if (const auto it = c.models.engine_settings.find("multibody"); it != c.models.engine_settings.end())
+        if (const auto p = it->second.parameters.find("linear_solver"); p != it->second.parameters.end())
+          line = p->second.line;
+      throw InputError(input_error_message(c.source_file.string(), line, "models.multibody.linear_solver",
+                                           std::string(e.what()) + "; or block-tridiagonal (the default)"));
+    }
   }
   if (!solver) throw InputError("models.multibody.linear_solver: no linear solver '" + opt.linear_solver + "'");
 
