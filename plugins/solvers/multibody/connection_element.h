@@ -44,14 +44,14 @@ struct ConnectionLoads {
   V3<T> force{}, moment{}; // f and m in the connection frame
 };
 
-// xa: beam a (r, angles, w[0..5]) and va its rates; xb, vb: beam b (r, angles).
+// xa: beam a (r, angles, w[0..5]) and va its rates; xb, vb: beam b (r, angles); fa, fb
+// the beams' frame rotations at the values of their angles.
 template <class T>
-ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const M3<double>& a_ref_a, double length_a,
-                                    const M3<double>& a_ref_b, const T* xa, const T* va, const T* xb,
-                                    const T* vb) {
+ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const FrameRotation& fa, double length_a,
+                                    const FrameRotation& fb, const T* xa, const T* va, const T* xb, const T* vb) {
   const V3<T> ang_a{xa[3], xa[4], xa[5]}, ang_b{xb[3], xb[4], xb[5]};
-  const M3<T> A_a = mul_ref(a_ref_a, cardan(ang_a));
-  const M3<T> A_b = mul_ref(a_ref_b, cardan(ang_b));
+  const M3<T> A_a = with_slopes(fa.A, fa.dA, ang_a);
+  const M3<T> A_b = with_slopes(fb.A, fb.dA, ang_b);
   const V3<T> u2{xa[6], xa[7], xa[8] + length_a};
   const V3<T> psi2{xa[9], xa[10], xa[11]};
   const M3<T> R2 = mul(A_a, cayley(psi2));
@@ -60,7 +60,7 @@ ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const M3<doub
   const V3<T> delta = sub(r_b, p2);
   const V3<T> d = sub(mul_t(R2, delta), lift<T>(p.d0));
   // Rates.
-  const M3<T> G_a = angular_velocity_matrix(ang_a), G_b = angular_velocity_matrix(ang_b);
+  const M3<T> G_a = with_slopes(fa.G, fa.dG, ang_a), G_b = with_slopes(fb.G, fb.dG, ang_b);
   const V3<T> om_a = mul(G_a, V3<T>{va[3], va[4], va[5]});
   const V3<T> om_b = mul(G_b, V3<T>{vb[3], vb[4], vb[5]});
   const V3<T> p2_rate = add(V3<T>{va[0], va[1], va[2]}, mul(A_a, add(cross(om_a, u2), V3<T>{va[6], va[7], va[8]})));
@@ -90,6 +90,16 @@ ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const M3<doub
     out.qb[3 + i] = qth_b[i];
   }
   return out;
+}
+
+// The same from the beams' reference frames (the rotations computed here).
+template <class T>
+ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const M3<double>& a_ref_a, double length_a,
+                                    const M3<double>& a_ref_b, const T* xa, const T* va, const T* xb,
+                                    const T* vb) {
+  const FrameRotation fa = frame_rotation(a_ref_a, {value_of(xa[3]), value_of(xa[4]), value_of(xa[5])});
+  const FrameRotation fb = frame_rotation(a_ref_b, {value_of(xb[3]), value_of(xb[4]), value_of(xb[5])});
+  return connection_loads(p, fa, length_a, fb, xa, va, xb, vb);
 }
 
 }  // namespace tdsim::multibody

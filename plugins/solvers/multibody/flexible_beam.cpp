@@ -44,14 +44,16 @@ M3<double> FlexibleBeam::orientation(const double* q) const {
   return mul_ref(a_ref_, cardan(V3<double>{q[3], q[4], q[5]}));
 }
 
-void FlexibleBeam::inertia(const double* q, const double* qd, BeamInertia& out) const {
+void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const {
   const int H = modes_->count(), n = 6 + H;
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, H), wd(qd + 6, H);
-  const V3<double> ang{q[3], q[4], q[5]}, rates{qd[3], qd[4], qd[5]};
-  const Eigen::Matrix3d A = to_eigen(orientation(q));
-  const Eigen::Matrix3d G = to_eigen(angular_velocity_matrix(ang));
+  const V3<double> rates{qd[3], qd[4], qd[5]};
+  const Eigen::Matrix3d A = to_eigen(frame.A);
+  const Eigen::Matrix3d G = to_eigen(frame.G);
   const Eigen::Vector3d om = G * Eigen::Vector3d(rates[0], rates[1], rates[2]);
-  const V3<double> gdot = angular_velocity_matrix_rate_times(ang, rates);
+  // G' rates = sum_k rate_k (dG/dangle_k rates).
+  V3<double> gdot{0.0, 0.0, 0.0};
+  for (int k = 1; k < 3; ++k) gdot = add(gdot, scale(rates[k], mul(frame.dG[k], rates)));
 
   double m = 0.0;
   Eigen::Vector3d S = Eigen::Vector3d::Zero();
@@ -98,7 +100,7 @@ void FlexibleBeam::inertia(const double* q, const double* qd, BeamInertia& out) 
   out.forces = f;
 }
 
-void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) const {
+void FlexibleBeam::add_own_forces(const double* q, const double* qd, const FrameRotation& frame, double* f) const {
   const int H = modes_->count();
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, H), wd(qd + 6, H);
   Eigen::Map<Eigen::VectorXd> fw(f + 6, H);
@@ -110,9 +112,8 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) 
     fw[2] -= axial_stiffness_ * g;
   }
   if (weight_per_length_ == 0.0) return;
-  const V3<double> ang{q[3], q[4], q[5]};
-  const Eigen::Matrix3d A = to_eigen(orientation(q));
-  const Eigen::Matrix3d G = to_eigen(angular_velocity_matrix(ang));
+  const Eigen::Matrix3d A = to_eigen(frame.A);
+  const Eigen::Matrix3d G = to_eigen(frame.G);
   const double mu = modes_->section().mass_per_length;
   Eigen::Vector3d qpi = Eigen::Vector3d::Zero();
   BeamVector qw = BeamVector::Zero(H);
@@ -133,13 +134,13 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, double* f) 
   fw += qw;
 }
 
-void FlexibleBeam::add_gravity_stiffness(const double* q, double scale, Eigen::MatrixXd& D) const {
+void FlexibleBeam::add_gravity_stiffness(const double* q, const FrameRotation& frame, double scale,
+                                         Eigen::MatrixXd& D) const {
   if (weight_per_length_ == 0.0) return;
   const int H = modes_->count();
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, H);
-  const V3<double> ang{q[3], q[4], q[5]};
-  const Eigen::Matrix3d A = to_eigen(orientation(q));
-  const Eigen::Matrix3d G = to_eigen(angular_velocity_matrix(ang));
+  const Eigen::Matrix3d A = to_eigen(frame.A);
+  const Eigen::Matrix3d G = to_eigen(frame.G);
   const double mu = modes_->section().mass_per_length;
   // dFb/dtheta = [Fb]x G (A' = A [omega]x, omega = G theta'); u = rho + Phi w.
   Eigen::Vector3d qpi = Eigen::Vector3d::Zero();
@@ -156,10 +157,7 @@ void FlexibleBeam::add_gravity_stiffness(const double* q, double scale, Eigen::M
     dqpi_dw -= skew(Fb) * s.phi;
     dfw_dth += s.phi.transpose() * FbxG;
   }
-  const double cb = std::cos(q[4]), sb = std::sin(q[4]), cp = std::cos(q[5]), sp = std::sin(q[5]);
-  Eigen::Matrix3d dG_db, dG_dp;
-  dG_db << -cp * sb, 0, 0, sp * sb, 0, 0, cb, 0, 0;
-  dG_dp << -sp * cb, cp, 0, -cp * cb, -sp, 0, 0, 0, 0;
+  const Eigen::Matrix3d dG_db = to_eigen(frame.dG[1]), dG_dp = to_eigen(frame.dG[2]);
   Eigen::Matrix3d dfth_dth = G.transpose() * dqpi_dth;
   dfth_dth.col(1) += dG_db.transpose() * qpi;
   dfth_dth.col(2) += dG_dp.transpose() * qpi;

@@ -51,10 +51,15 @@ class FlexibleBeam {
   const BeamMatrix& damping() const { return damping_; }      // H x H, structural
 
   M3<double> orientation(const double* q) const;
+  // The frame's rotation at q with its derivatives (spatial_math.h). The functions below
+  // that take one use it instead of computing it again (it must be this beam's at q).
+  FrameRotation frame(const double* q) const { return frame_rotation(a_ref_, {q[3], q[4], q[5]}); }
   // Mass matrix and quadratic-velocity forces at (q, qd).
-  void inertia(const double* q, const double* qd, BeamInertia& out) const;
+  void inertia(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const;
+  void inertia(const double* q, const double* qd, BeamInertia& out) const { inertia(q, qd, frame(q), out); }
   // Generalised forces of buoyed gravity (+e_z), elasticity and structural damping, added to f.
-  void add_own_forces(const double* q, const double* qd, double* f) const;
+  void add_own_forces(const double* q, const double* qd, const FrameRotation& frame, double* f) const;
+  void add_own_forces(const double* q, const double* qd, double* f) const { add_own_forces(q, qd, frame(q), f); }
   double strain_energy(const double* q) const;
   // d^2 U / dw^2 at q (H x H): the modal stiffness plus the geometric terms.
   BeamMatrix elastic_hessian(const double* q) const;
@@ -64,7 +69,10 @@ class FlexibleBeam {
   // with the frame (on the angles and, through A^T, on the modes) and its moment arm
   // grows with the modes. Small next to the beam's stiffness, but the only stiffness of
   // the spin against the bending modes: without it Newton converges only linearly.
-  void add_gravity_stiffness(const double* q, double scale, Eigen::MatrixXd& D) const;
+  void add_gravity_stiffness(const double* q, const FrameRotation& frame, double scale, Eigen::MatrixXd& D) const;
+  void add_gravity_stiffness(const double* q, double scale, Eigen::MatrixXd& D) const {
+    add_gravity_stiffness(q, frame(q), scale, D);
+  }
   // Axial force of the beam, k_a e (N, + in tension).
   double axial_force(const double* q) const;
   // Position of node 2.

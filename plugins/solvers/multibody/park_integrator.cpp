@@ -248,6 +248,14 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     ++rep.steps;
     rep.newton_iterations += last_iterations_;
     rep.kinetic_energy = sys_.kinetic_energy(vs_[0].data());
+    // The forces of the last evaluation are those before Newton's last correction: near
+    // rest, with the steps long and the connections stiff (1e9 N/m), the predictor's
+    // error of a fraction of a nanometre alone shows as a newton of out-of-balance force.
+    // When the rest test may pass, the forces are evaluated at the accepted state itself
+    // (the curved test case otherwise sat at rest for 55 s of simulated time showing
+    // 0.3 N against its tolerance of 0.1 N).
+    if (!opt_.steady_motion && rep.kinetic_energy < opt_.kinetic_energy_tolerance)
+      sys_.evaluate(xs_[0].data(), vs_[0].data(), a_.data(), false, 1.0, 0.0, 0.0);
     rep.residual = sys_.force_residual(vs_[0].data());
     if (rep.steps % record_every == 0) rep.history.push_back({t, rep.kinetic_energy, rep.residual});
     if (rep.history.size() >= 20000) {  // thin the history, keep it bounded

@@ -121,6 +121,58 @@ inline V3<double> angular_velocity_matrix_rate_times(const V3<double>& angles, c
   return {g00 * rates[0] + g01 * rates[1], g10 * rates[0] + g11 * rates[1], g20 * rates[0]};
 }
 
+// A beam frame's rotation at its angles with everything the elements need of it, computed
+// once per beam and evaluation (the trigonometry was 8 % of an evaluation when every
+// element recomputed it): A = A_ref Rx(a) Ry(b) Rz(phi), its derivatives by the angles
+// dA/dangle_k = A [g_k]x (g_k the columns of G: A' = A [omega]x, omega = G angles'), the
+// angular velocity matrix G and its derivatives (dG/da = 0).
+struct FrameRotation {
+  M3<double> A;
+  std::array<M3<double>, 3> dA;
+  M3<double> G;
+  std::array<M3<double>, 3> dG;
+};
+
+inline FrameRotation frame_rotation(const M3<double>& a_ref, const V3<double>& angles) {
+  FrameRotation f;
+  f.A = mul_ref(a_ref, cardan_of(angles));
+  const double cb = std::cos(angles[1]), sb = std::sin(angles[1]);
+  const double cp = std::cos(angles[2]), sp = std::sin(angles[2]);
+  f.G = {{{cp * cb, sp, 0.0}, {-(sp * cb), cp, 0.0}, {sb, 0.0, 1.0}}};
+  for (int k = 0; k < 3; ++k) {
+    const V3<double> g{f.G[0][k], f.G[1][k], f.G[2][k]};
+    // (A [g]x)_ij = row_i(A) . (g x e_j) = (row_i(A) x g)_j.
+    for (int i = 0; i < 3; ++i) {
+      const V3<double> c = cross(V3<double>{f.A[i][0], f.A[i][1], f.A[i][2]}, g);
+      for (int j = 0; j < 3; ++j) f.dA[k][i][j] = c[j];
+    }
+  }
+  f.dG[0] = {{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}};
+  f.dG[1] = {{{-cp * sb, 0.0, 0.0}, {sp * sb, 0.0, 0.0}, {cb, 0.0, 0.0}}};
+  f.dG[2] = {{{-sp * cb, cp, 0.0}, {-cp * cb, -sp, 0.0}, {0.0, 0.0, 0.0}}};
+  return f;
+}
+
+// A function of the angles given by its value and its slopes by the three angles: on
+// doubles the value, on Dual<N> also the N-wide derivatives by the chain rule.
+inline const M3<double>& with_slopes(const M3<double>& value, const std::array<M3<double>, 3>&,
+                                     const V3<double>&) {
+  return value;
+}
+template <int N>
+inline M3<Dual<N>> with_slopes(const M3<double>& value, const std::array<M3<double>, 3>& slope,
+                               const V3<Dual<N>>& in) {
+  M3<Dual<N>> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Dual<N>& o = out[i][j];
+      o.v = value[i][j];
+      const double s0 = slope[0][i][j], s1 = slope[1][i][j], s2 = slope[2][i][j];
+      for (int l = 0; l < N; ++l) o.d[l] = s0 * in[0].d[l] + s1 * in[1].d[l] + s2 * in[2].d[l];
+    }
+  return out;
+}
+
 // Cayley map of a small rotation vector psi: an exactly orthogonal matrix equal to
 // I + [psi]x to first order (the orientation of a beam node from its elastic rotation).
 template <class T> inline M3<T> cayley_of(const V3<T>& p);

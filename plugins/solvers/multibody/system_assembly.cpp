@@ -27,11 +27,11 @@ void seed(Dual<N>* x_out, Dual<N>* v_out, const double* x, const double* v, int 
 // Generalised forces of a force F and moment M (global) at a beam node. Node 1: the frame
 // origin, q layout (r, angles); node 2: the far end, (r, angles, w[0..5]).
 template <int node, class T>
-void node_generalized(const T* x, double length, const M3<double>& a_ref, const V3<T>& F, const V3<T>& M,
+void node_generalized(const T* x, double length, const FrameRotation& frame, const V3<T>& F, const V3<T>& M,
                       T* q) {
   const V3<T> ang{x[3], x[4], x[5]};
-  const M3<T> A = mul_ref(a_ref, cardan(ang));
-  const M3<T> G = angular_velocity_matrix(ang);
+  const M3<T> A = with_slopes(frame.A, frame.dA, ang);
+  const M3<T> G = with_slopes(frame.G, frame.dG, ang);
   const V3<T> Fb = mul_t(A, F), Mb = mul_t(A, M);
   V3<T> qpi = Mb;
   if constexpr (node == 2) {
@@ -51,11 +51,11 @@ void node_generalized(const T* x, double length, const M3<double>& a_ref, const 
 
 // Position, velocity and angular velocity (global) of a beam node.
 template <int node, class T>
-void node_kinematics(const T* x, const T* v, double length, const M3<double>& a_ref, V3<T>& P,
+void node_kinematics(const T* x, const T* v, double length, const FrameRotation& frame, V3<T>& P,
                      V3<T>& P_rate, V3<T>& omega) {
   const V3<T> ang{x[3], x[4], x[5]};
-  const M3<T> A = mul_ref(a_ref, cardan(ang));
-  const V3<T> om = mul(angular_velocity_matrix(ang), V3<T>{v[3], v[4], v[5]});
+  const M3<T> A = with_slopes(frame.A, frame.dA, ang);
+  const V3<T> om = mul(with_slopes(frame.G, frame.dG, ang), V3<T>{v[3], v[4], v[5]});
   P = {x[0], x[1], x[2]};
   P_rate = {v[0], v[1], v[2]};
   if constexpr (node == 2) {
@@ -70,16 +70,17 @@ void node_kinematics(const T* x, const T* v, double length, const M3<double>& a_
 
 // n: the node's coordinates (6 at node 1, 12 at node 2).
 template <int n>
-void contact_dual(const MultibodyModel& m, const ContactSite& site, const double* x, const double* v, double& md,
-                  double beta_x, double beta_v, std::vector<double>& q, Eigen::MatrixXd& jac, ContactResult& res) {
+void contact_dual(const MultibodyModel& m, const ContactSite& site, const FrameRotation& frame, const double* x,
+                  const double* v, double& md, double beta_x, double beta_v, std::vector<double>& q,
+                  Eigen::MatrixXd& jac, ContactResult& res) {
   Dual<n> xd[n], vd[n];
   seed(xd, vd, x, v, n, 0, beta_x, beta_v);
   const FlexibleBeam& b = m.beams[site.beam];
   V3<Dual<n>> P, Pr, om;
-  node_kinematics<n / 6>(xd, vd, b.length(), b.a_ref(), P, Pr, om);
+  node_kinematics<n / 6>(xd, vd, b.length(), frame, P, Pr, om);
   const NodeContact<Dual<n>> c = node_contact(m.env, site.radius, P, Pr, om, md);
   Dual<n> qd[n];
-  node_generalized<n / 6>(xd, b.length(), b.a_ref(), c.force, c.moment, qd);
+  node_generalized<n / 6>(xd, b.length(), frame, c.force, c.moment, qd);
   for (int i = 0; i < n; ++i) {
     q[i] = qd[i].v;
     for (int k = 0; k < n; ++k) jac(i, k) = qd[i].d[k];
@@ -106,6 +107,7 @@ SystemAssembly::SystemAssembly(const MultibodyModel& model, int threads) : model
   forces_.assign(n, 0.0);
   tmp_v_.assign(n, 0.0);
   inertia_.resize(nb);
+  frames_.resize(nb);
   own_.resize(nb);
   diag_.resize(nb);
   upper_.resize(nb);
@@ -147,9 +149,10 @@ void SystemAssembly::evaluate_beams(const double* x, const double* v) {
   for (int i = 0; i < nb; ++i) {
     const FlexibleBeam& b = model_.beams[i];
     const int o = model_.offsets[i];
-    b.inertia(x + o, v + o, inertia_[i]);
+    frames_[i] = b.frame(x + o);
+    b.inertia(x + o, v + o, frames_[i], inertia_[i]);
     own_[i].setZero();
-    b.add_own_forces(x + o, v + o, own_[i].data());
+    b.add_own_forces(x + o, v + o, frames_[i], own_[i].data());
     // Artificial external damping, mass proportional.
     add_external_damping(i, v, -1.0, own_[i]);
     // Turning at the reference spin, a bent beam keeps its shape in space by node-2
@@ -162,7 +165,7 @@ void SystemAssembly::evaluate_beams(const double* x, const double* v) {
     }
     if (i == nb - 1) {  // dead loads at the bit
       double q[12] = {};
-      node_generalized<2, double>(x + o, b.length(), b.a_ref(), V3<double>{bf[0], bf[1], bf[2]},
+      node_generalized<2, double>(x + o, b.length(), frames_[i], V3<double>{bf[0], bf[1], bf[2]},
                                V3<double>{bm[0], bm[1], bm[2]}, q);
       for (int k = 0; k < 12; ++k) own_[i][k] += q[k];
     }
@@ -175,17 +178,19 @@ void SystemAssembly::evaluate_connections(const double* x, const double* v, bool
 #pragma omp for schedule(static)
   for (int j = 0; j < nconn; ++j) {
     const FlexibleBeam& a = model_.beams[j];
-    const FlexibleBeam& b = model_.beams[j + 1];
     const int oa = model_.offsets[j], ob = model_.offsets[j + 1];
     const ConnectionParameters& p = model_.connections[j];
     if (!jacobian) {
-      conn_[j] = multibody::connection_loads<double>(p, a.a_ref(), a.length(), b.a_ref(), x + oa, v + oa, x + ob, v + ob);
+      conn_[j] = multibody::connection_loads<double>(p, frames_[j], a.length(), frames_[j + 1], x + oa, v + oa, x + ob,
+                                                     v + ob);
       continue;
     }
     // The element sees r_a and r_b only as r_b - r_a (and their rates likewise), so the
     // derivatives by beam a's origin are minus those by beam b's: 15 seeds, not 18.
-    // Slots: beam a's coordinates 3..11 at 0..8, beam b's 0..5 at 9..14.
-    using D = Dual<15>;
+    // Slots: beam a's coordinates 3..11 at 0..8, beam b's 0..5 at 9..14; slot 15 stays
+    // zero: 16 derivatives fill four AVX2 registers, and the element evaluates 15 % faster
+    // than with 15 (erd-10km, bench_multibody_kernels: 15.5 / 14.3 ms against 12.5 ms).
+    using D = Dual<16>;
     D xa[12], va[12], xb[6], vb[6];
     for (int k = 0; k < 3; ++k) {
       xa[k] = D(x[oa + k]);
@@ -193,7 +198,7 @@ void SystemAssembly::evaluate_connections(const double* x, const double* v, bool
     }
     seed(xa + 3, va + 3, x + oa + 3, v + oa + 3, 9, 0, beta_x, beta_v);
     seed(xb, vb, x + ob, v + ob, 6, 9, beta_x, beta_v);
-    const ConnectionLoads<D> L = multibody::connection_loads<D>(p, a.a_ref(), a.length(), b.a_ref(), xa, va, xb, vb);
+    const ConnectionLoads<D> L = multibody::connection_loads<D>(p, frames_[j], a.length(), frames_[j + 1], xa, va, xb, vb);
     ConnectionLoads<double>& out = conn_[j];
     Eigen::Matrix<double, 18, 18>& J = conn_jac_[j];
     for (int i = 0; i < 18; ++i) {
@@ -219,19 +224,21 @@ void SystemAssembly::evaluate_contacts(const double* x, const double* v, bool ja
     const int o = model_.offsets[s.beam];
     if (jacobian) {
       if (s.node == 1)
-        contact_dual<6>(model_, s, x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
+        contact_dual<6>(model_, s, frames_[s.beam], x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
                         contact_res_[k]);
       else
-        contact_dual<12>(model_, s, x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
+        contact_dual<12>(model_, s, frames_[s.beam], x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
                          contact_res_[k]);
       continue;
     }
     V3<double> P, Pr, om;
-    if (s.node == 1) node_kinematics<1, double>(x + o, v + o, b.length(), b.a_ref(), P, Pr, om);
-    else node_kinematics<2, double>(x + o, v + o, b.length(), b.a_ref(), P, Pr, om);
+    if (s.node == 1) node_kinematics<1, double>(x + o, v + o, b.length(), frames_[s.beam], P, Pr, om);
+    else node_kinematics<2, double>(x + o, v + o, b.length(), frames_[s.beam], P, Pr, om);
     const NodeContact<double> c = node_contact(model_.env, s.radius, P, Pr, om, contact_md_[k]);
-    if (s.node == 1) node_generalized<1, double>(x + o, b.length(), b.a_ref(), c.force, c.moment, contact_q_[k].data());
-    else node_generalized<2, double>(x + o, b.length(), b.a_ref(), c.force, c.moment, contact_q_[k].data());
+    if (s.node == 1)
+      node_generalized<1, double>(x + o, b.length(), frames_[s.beam], c.force, c.moment, contact_q_[k].data());
+    else
+      node_generalized<2, double>(x + o, b.length(), frames_[s.beam], c.force, c.moment, contact_q_[k].data());
     contact_res_[k] = {c.normal_force, c.offset, c.md, c.penetration};
   }
 }
@@ -271,7 +278,7 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     else D.topLeftCorner(6, 6) += (beta_v * model_.external_damping) * inertia_[i].mass.topLeftCorner(6, 6);
     D.block(6, 6, H, H) += beta_v * b.damping() + beta_x * b.elastic_hessian(x_eval_ + o);
     if (!damping_reference_.empty()) D.block(6, 6, H, H) -= beta_x * damping_reference_[o + 5] * (b.damping() * spin_shift(H));
-    b.add_gravity_stiffness(x_eval_ + o, beta_x, D);
+    b.add_gravity_stiffness(x_eval_ + o, frames_[i], beta_x, D);
     if (i > 0) {
       D.topLeftCorner(6, 6) -= conn_jac_[i - 1].block<6, 6>(12, 12);
     }

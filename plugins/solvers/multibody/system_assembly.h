@@ -89,6 +89,7 @@ class SystemAssembly {
   std::vector<int> col_ptr_, row_index_;
   std::vector<double> values_, residual_, forces_;
   std::vector<BeamInertia> inertia_;
+  std::vector<FrameRotation> frames_;  // per beam, of the evaluation in progress
   std::vector<Eigen::VectorXd> own_;           // per beam own forces
   std::vector<ConnectionLoads<double>> conn_;
   std::vector<Eigen::Matrix<double, 18, 18>> conn_jac_;  // beta_v dQ/dv + beta_x dQ/dx

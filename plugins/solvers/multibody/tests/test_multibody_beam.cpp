@@ -61,6 +61,33 @@ void random_state(int n, unsigned seed, Eigen::VectorXd& q, Eigen::VectorXd& qd)
 }
 
 // Lagrange's equations conserve E = T + U exactly: q' . (M q'' + k) = 1/2 q' M' q' - U'.
+// The frame rotation computed once per evaluation (A, G and their slopes by the angles)
+// against the rotation matrices evaluated on dual numbers seeded on the angles.
+TEST(MultibodyBeam, FrameRotationSlopesAreTheDerivativesByTheAngles) {
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const M3<double> a_ref = cardan_of(V3<double>{0.3, -0.7, 1.1});
+  for (int trial = 0; trial < 20; ++trial) {
+    const V3<double> ang{0.2 * u(gen), 0.2 * u(gen), 300.0 * u(gen)};  // small tilts, any spin
+    const FrameRotation f = frame_rotation(a_ref, ang);
+    const V3<Dual<3>> seeded{Dual<3>::variable(ang[0], 0), Dual<3>::variable(ang[1], 1), Dual<3>::variable(ang[2], 2)};
+    const M3<Dual<3>> A = mul_ref(a_ref, cardan_of(seeded));
+    const M3<Dual<3>> G = angular_velocity_matrix(seeded);
+    const M3<Dual<3>> A2 = with_slopes(f.A, f.dA, seeded), G2 = with_slopes(f.G, f.dG, seeded);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(f.A[i][j], A[i][j].v, 1e-15);
+        EXPECT_NEAR(f.G[i][j], G[i][j].v, 1e-15);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(f.dA[k][i][j], A[i][j].d[k], 1e-14) << trial << " dA/d" << k << " (" << i << "," << j << ")";
+          EXPECT_NEAR(f.dG[k][i][j], G[i][j].d[k], 1e-14) << trial << " dG/d" << k << " (" << i << "," << j << ")";
+          EXPECT_NEAR(A2[i][j].d[k], A[i][j].d[k], 1e-14);
+          EXPECT_NEAR(G2[i][j].d[k], G[i][j].d[k], 1e-14);
+        }
+      }
+  }
+}
+
 TEST(MultibodyBeam, PowerBalanceOfTheInertiaForces) {
   for (int nm : {0, 3}) {
     FreeBeam fb(nm);
