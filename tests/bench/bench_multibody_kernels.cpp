@@ -64,6 +64,7 @@ constexpr double kBeta = 0.6 * 0.01;  // Park's beta at a step of 10 ms
 void BM_EvaluateWithMatrix(benchmark::State& state) {
   Erd10kmStart& s = start();
   SystemAssembly sys(*s.model, static_cast<int>(state.range(0)));
+  sys.set_compressed_values(false);  // as with the (default) block-tridiagonal solver
   for (auto _ : state) {
     sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, kBeta, kBeta * kBeta);
     benchmark::DoNotOptimize(sys.residual().data());

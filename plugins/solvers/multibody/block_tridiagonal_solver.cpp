@@ -79,8 +79,7 @@ double BlockTridiagonalSolver::row_sum_norm(int first, int last) const {
   return norm;
 }
 
-bool BlockTridiagonalSolver::factor(const double* values) {
-  values_ = values;
+bool BlockTridiagonalSolver::factor(const double*) {
   fallback_factored_ = false;
   into_middle_from_above_.setZero();
   const int m = middle_;
@@ -190,7 +189,8 @@ bool BlockTridiagonalSolver::solve(double* rhs_solution) {
   }
   ++fallbacks_;
   if (!fallback_factored_) {
-    if (!fallback_->factor(values_)) {
+    sys_.fill_compressed_values();  // (a no-op copy when every evaluation fills them)
+    if (!fallback_->factor(sys_.values().data())) {
       error_ = "block-tridiagonal: fallback: " + fallback_->last_error();
       return false;
     }

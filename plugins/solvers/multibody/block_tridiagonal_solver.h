@@ -8,7 +8,8 @@
 // so the results are too.
 //
 // Blocks are read from the SystemAssembly (the last matrix evaluation); the compressed
-// column values are needed only by the fallback: a solution whose residual is not small
+// column values are needed only by the fallback (filled on demand: the evaluations skip
+// them): a solution whose residual is not small
 // after one step of iterative refinement (block elimination pivots only within blocks) is
 // recomputed by the fallback solver (KLU by default) on the same matrix, and reported by
 // fallback_count().
@@ -51,7 +52,6 @@ class BlockTridiagonalSolver : public LinearSolver {
   const SystemAssembly& sys_;
   int threads_;
   std::unique_ptr<LinearSolver> fallback_;
-  const double* values_ = nullptr;
   bool use_fallback_ = false, fallback_factored_ = false;
   long fallbacks_ = 0;
   std::string error_;

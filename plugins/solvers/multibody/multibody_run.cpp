@@ -130,6 +130,7 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     std::unique_ptr<LinearSolver> fallback = plugin_solver("klu");
     if (!fallback) fallback = make_eigen_sparse_solver();
     solver = std::make_unique<BlockTridiagonalSolver>(sys, ctx.threads, std::move(fallback));
+    sys.set_compressed_values(false);  // the solver reads the blocks
   } else {
     try {
       solver = plugin_solver(opt.linear_solver);

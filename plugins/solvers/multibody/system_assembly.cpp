@@ -302,24 +302,30 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
       }
     }
   }
-  if (!matrix) return;  // (the same on every thread: no thread skips a barrier)
-  // Copy blocks into the CSC values: column c of beam j holds rows of beams j-1, j, j+1.
+  if (!matrix || !compressed_each_evaluation_) return;  // (the same on every thread: no thread skips a barrier)
 #pragma omp for schedule(static)
-  for (int j = 0; j < nb; ++j) {
-    const int nj = model_.beams[j].size();
-    for (int c = 0; c < nj; ++c) {
-      int pos = col_ptr_[model_.offsets[j] + c];
-      if (j > 0) {
-        const Eigen::MatrixXd& U = upper_[j - 1];  // rows beam j-1, cols beam j
-        for (int r = 0; r < U.rows(); ++r) values_[pos++] = U(r, c);
-      }
-      for (int r = 0; r < nj; ++r) values_[pos++] = diag_[j](r, c);
-      if (j + 1 < nb) {
-        const Eigen::MatrixXd& Lw = lower_[j];  // rows beam j+1, cols beam j
-        for (int r = 0; r < Lw.rows(); ++r) values_[pos++] = Lw(r, c);
-      }
+  for (int j = 0; j < nb; ++j) copy_columns_of_beam(j);
+}
+
+void SystemAssembly::copy_columns_of_beam(int j) const {
+  // Column c of beam j holds the rows of beams j-1, j, j+1.
+  const int nb = model_.beam_count(), nj = model_.beams[j].size();
+  for (int c = 0; c < nj; ++c) {
+    int pos = col_ptr_[model_.offsets[j] + c];
+    if (j > 0) {
+      const Eigen::MatrixXd& U = upper_[j - 1];  // rows beam j-1, cols beam j
+      for (int r = 0; r < U.rows(); ++r) values_[pos++] = U(r, c);
+    }
+    for (int r = 0; r < nj; ++r) values_[pos++] = diag_[j](r, c);
+    if (j + 1 < nb) {
+      const Eigen::MatrixXd& Lw = lower_[j];  // rows beam j+1, cols beam j
+      for (int r = 0; r < Lw.rows(); ++r) values_[pos++] = Lw(r, c);
     }
   }
+}
+
+void SystemAssembly::fill_compressed_values() const {
+  for (int j = 0; j < model_.beam_count(); ++j) copy_columns_of_beam(j);
 }
 
 void SystemAssembly::evaluate(const double* x, const double* v, const double* a, bool matrix, double alpha_m,

@@ -40,7 +40,14 @@ class SystemAssembly {
                 double beta_x);
 
   const std::vector<double>& residual() const { return residual_; }
+  // The matrix in compressed columns (pattern col_ptr / row_index). Filled by every matrix
+  // evaluation unless set_compressed_values(false): the block-tridiagonal solver reads the
+  // blocks and needs these values only for its rare fallback, which calls
+  // fill_compressed_values() first (copying 7.5 MB per evaluation on erd-10km was a third
+  // of the assembly).
   const std::vector<double>& values() const { return values_; }
+  void set_compressed_values(bool each_evaluation) { compressed_each_evaluation_ = each_evaluation; }
+  void fill_compressed_values() const;
   // Generalised forces Q of the last evaluation (all applied and internal forces).
   const std::vector<double>& forces() const { return forces_; }
   double kinetic_energy(const double* v) const;
@@ -87,7 +94,10 @@ class SystemAssembly {
   const MultibodyModel& model_;
   int threads_;
   std::vector<int> col_ptr_, row_index_;
-  std::vector<double> values_, residual_, forces_;
+  mutable std::vector<double> values_;  // (filled on demand: fill_compressed_values)
+  std::vector<double> residual_, forces_;
+  bool compressed_each_evaluation_ = true;
+  void copy_columns_of_beam(int j) const;
   std::vector<BeamInertia> inertia_;
   std::vector<FrameRotation> frames_;  // per beam, of the evaluation in progress
   std::vector<Eigen::VectorXd> own_;           // per beam own forces

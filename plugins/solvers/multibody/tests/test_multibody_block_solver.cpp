@@ -84,5 +84,23 @@ TEST(MultibodyBlockSolver, IntegratorMatrixMatchesDenseLu) { check_matrix(0, 1.0
 TEST(MultibodyBlockSolver, IntegratorMatrixWithNormalModesMatchesDenseLu) { check_matrix(4, 1.0, 2e-3, 4e-6); }
 TEST(MultibodyBlockSolver, StaticMatrixMatchesDenseLu) { check_matrix(0, 1.0, 0.0, 1.0); }
 
+// With the block solver the evaluations leave the compressed values alone; its fallback
+// fills them on demand, and they must be those an evaluation would have written.
+TEST(MultibodyBlockSolver, CompressedValuesFilledOnDemandAreTheEvaluations) {
+  Plugins plugins;
+  ModelOptions opt;
+  auto t = testing::make_model(kCurvedCase, opt, plugins);
+  const MultibodyModel& m = t->model;
+  std::vector<double> x = m.initial_state, v(m.size(), 0.0), a(m.size(), 0.0);
+  perturb(m, x, v);
+  SystemAssembly every(m, 1), on_demand(m, 2);
+  on_demand.set_compressed_values(false);
+  every.evaluate(x.data(), v.data(), a.data(), true, 1.0, 2e-3, 4e-6);
+  on_demand.evaluate(x.data(), v.data(), a.data(), true, 1.0, 2e-3, 4e-6);
+  EXPECT_NE(on_demand.values(), every.values());  // not written by the evaluation
+  on_demand.fill_compressed_values();
+  EXPECT_EQ(on_demand.values(), every.values());
+}
+
 }  // namespace
 }  // namespace tdsim::multibody
