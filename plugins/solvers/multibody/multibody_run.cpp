@@ -193,8 +193,10 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
   fill_result(c, op, src.layout, sys, x, first_way ? op.axial_velocity() * rep.time : 0.0, res);
   res.converged = rep.converged;
   char buf[300];
-  std::snprintf(buf, sizeof buf, "%s: %ld steps (%ld rejected), %ld Newton iterations, %.4g s simulated%s",
-                opt.algorithm.c_str(), rep.steps, rep.rejected, rep.newton_iterations, rep.time, note.c_str());
+  std::snprintf(buf, sizeof buf,
+                "%s: %ld steps (%ld rejected), %ld Newton iterations (%ld matrices), %.4g s simulated%s",
+                opt.algorithm.c_str(), rep.steps, rep.rejected, rep.newton_iterations, rep.jacobians, rep.time,
+                note.c_str());
   std::string text = buf;
   if (first_way) {
     char more[200];

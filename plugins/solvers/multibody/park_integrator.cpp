@@ -48,7 +48,7 @@ bool ParkIntegrator::step(double h) {
   }
   std::vector<double> a = a_;
   bool converged = false;
-  int it = 0;
+  int it = 0, jacobians = 0;
   // Newton with the matrix refreshed only when the corrections stop shrinking fast
   // (a modified Newton: the forces are evaluated every iteration, the element Jacobians
   // and the factorisation only when needed).
@@ -69,6 +69,7 @@ bool ParkIntegrator::step(double h) {
       x_[i] = xhat_[i] + beta * v_[i];
     }
     sys_.evaluate(x_.data(), v_.data(), a.data(), refresh, 1.0, beta, beta * beta);
+    if (refresh) ++jacobians;
     const auto& R = sys_.residual();
     bool finite = true;
     double norm = 0.0;
@@ -106,6 +107,7 @@ bool ParkIntegrator::step(double h) {
         if (!refresh) {
           refresh = true;
           sys_.evaluate(x_.data(), v_.data(), a.data(), true, 1.0, beta, beta * beta);
+          ++jacobians;
         }
       } else if (backtracks < 4) {
         ++backtracks;
@@ -126,6 +128,27 @@ bool ParkIntegrator::step(double h) {
     for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
     if (refresh && !solver_.factor(sys_.values().data())) break;
     if (!solver_.solve(rhs_.data())) break;
+    if (!refresh && it > 0) {
+      // A correction from the old matrix that is not much smaller than the one before
+      // says the old matrix no longer describes the system here: it is not taken, the
+      // matrix is refreshed at this point and the correction solved again. Taken, such
+      // corrections were mostly garbage: near rest the residual is at its roundoff floor
+      // (a few tenths of a newton from the bottom hole assembly's 5e10 N/m connections)
+      // and the old matrix turned it into spin corrections of 1e-4 to 3e-3 rad, which
+      // raised the residual a thousandfold and cost two to six more iterations a step
+      // (erd-10km rotary drilling: 1315 iterations, 702 matrices to 691 and 437; 1 thread
+      // 19.6-22.6 s to 11.5 s).
+      double d = 0.0;
+      for (int i = 0; i < n; ++i) d = std::max(d, std::abs(beta * beta * rhs_[i]));
+      if (d > 0.2 * previous) {
+        refresh = true;
+        sys_.evaluate(x_.data(), v_.data(), a.data(), true, 1.0, beta, beta * beta);
+        ++jacobians;
+        for (int i = 0; i < n; ++i) rhs_[i] = -R[i];
+        if (!solver_.factor(sys_.values().data())) break;
+        if (!solver_.solve(rhs_.data())) break;
+      }
+    }
     // The correction dx = beta^2 da taken consistently (consistent_update.h: node 2 on the
     // straight line, wall nodes around the wall, the connections' rotation linear), as the
     // static solve takes its steps; the accelerations follow from the positions, so Park's
@@ -161,6 +184,7 @@ bool ParkIntegrator::step(double h) {
     previous = dmax;
   }
   last_iterations_ = it;
+  last_jacobians_ = jacobians;
   if (!converged) return false;
   for (int i = 0; i < n; ++i) {
     v_[i] = vhat_[i] + beta * a[i];
@@ -227,6 +251,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     if (!step(hs)) {
       ++rep.rejected;
       rep.newton_iterations += last_iterations_;
+      rep.jacobians += last_jacobians_;
       h *= 0.5;
       easy = 0;
       // Restart from the last accepted state (the history of the old step size is void).
@@ -247,6 +272,7 @@ IntegrationReport ParkIntegrator::run(std::vector<double>& x, std::vector<double
     t += hs;
     ++rep.steps;
     rep.newton_iterations += last_iterations_;
+    rep.jacobians += last_jacobians_;
     rep.kinetic_energy = sys_.kinetic_energy(vs_[0].data());
     // The forces of the last evaluation are those before Newton's last correction: near
     // rest, with the steps long and the connections stiff (1e9 N/m), the predictor's

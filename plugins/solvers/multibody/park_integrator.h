@@ -12,7 +12,8 @@
 // non-finite values, a singular matrix) retries the step with h / 2; after a run of easy
 // steps (3 in a row with <= easy_iterations) h doubles up to h_max. The Newton matrix is
 // refreshed at the first iteration of a step and whenever a correction is not at least
-// five times smaller than the one before (modified Newton). Each correction is taken as a
+// five times smaller than the one before (modified Newton; such a correction is not taken
+// but solved again with the matrix refreshed at that point). Each correction is taken as a
 // consistent update (consistent_update.h), the accelerations following from the positions.
 // A correction that raises the residual norm is watched (a Newton step from the trial point, with its Jacobian, is
 // taken before judging it: a contact the full step closes is invisible to the Jacobian of
@@ -66,6 +67,7 @@ struct IntegrationReport {
   std::string message;
   double time = 0.0;
   long steps = 0, newton_iterations = 0, rejected = 0;  // iterations of rejected steps included
+  long jacobians = 0;  // Newton matrices evaluated and factored (likewise)
   double kinetic_energy = 0.0, residual = 0.0;
   std::vector<std::vector<double>> history;  // time, kinetic energy, residual
   double hook_spread = 0.0, torque_spread = 0.0;  // steady motion: variation over the window
@@ -96,7 +98,7 @@ class ParkIntegrator {
   std::vector<double> xs_[3], vs_[3];
   std::vector<double> a_, xhat_, vhat_, x_, v_, rhs_, step_;
   int order_ = 0;  // number of past states available (1..3)
-  int last_iterations_ = 0;
+  int last_iterations_ = 0, last_jacobians_ = 0;
   std::vector<double> cu_dx_, cu_x_;  // the consistent update's step and result
   // Steady motion: whether the window ending now is steady (updates the report's spreads).
   bool steady(double t, IntegrationReport& rep);
