@@ -7,9 +7,10 @@ namespace tdsim::multibody {
 
 namespace {
 // Node 2 of a beam relative to its frame origin, global: A(angles) (w[0..2] + L e_z).
-V3<double> node2_offset(const FlexibleBeam& beam, const double* q) {
-  return mul(beam.orientation(q), V3<double>{q[6], q[7], q[8] + beam.length()});
+V3<double> node2_offset(const FlexibleBeam& beam, const M3<double>& A, const double* q) {
+  return mul(A, V3<double>{q[6], q[7], q[8] + beam.length()});
 }
+V3<double> node2_offset(const FlexibleBeam& beam, const double* q) { return node2_offset(beam, beam.orientation(q), q); }
 
 V3<double> node_position(const MultibodyModel& m, const std::vector<double>& x, int node) {
   if (node < m.beam_count()) {
@@ -20,11 +21,12 @@ V3<double> node_position(const MultibodyModel& m, const std::vector<double>& x, 
   return add(V3<double>{x[o], x[o + 1], x[o + 2]}, node2_offset(m.beams[node - 1], x.data() + o));
 }
 
-// The rotation of the connection below beam b as the element sees it:
-// rotation_vector_small(R2^T A_next), with R2 = A_b cayley(w[3..5]) node 2's orientation.
-V3<double> connection_rotation(const MultibodyModel& m, const double* qa, const double* qb, int b) {
-  const M3<double> r2 = mul(m.beams[b].orientation(qa), cayley(V3<double>{qa[9], qa[10], qa[11]}));
-  return rotation_vector_small(mul_tn(r2, m.beams[b + 1].orientation(qb)));
+// The rotation of the connection below a beam as the element sees it:
+// rotation_vector_small(R2^T A_next), with R2 = A cayley(w[3..5]) node 2's orientation
+// (qa the beam's coordinates, A its frame's and A_next the next beam's orientation).
+V3<double> connection_rotation(const M3<double>& A, const double* qa, const M3<double>& A_next) {
+  const M3<double> r2 = mul(A, cayley(V3<double>{qa[9], qa[10], qa[11]}));
+  return rotation_vector_small(mul_tn(r2, A_next));
 }
 
 M3<double> transposed(const M3<double>& a) {
@@ -80,15 +82,26 @@ void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& 
   const double h = 1e-4;
   std::vector<V3<double>> shift(nb + 1, V3<double>{0.0, 0.0, 0.0});
   std::vector<double> xp(n), xm(n);  // x +- h dx
+  // The frames' orientations at x, x +- h dx and the result (whose angles are the linear
+  // ones: the corrections below move positions and node-2 coordinates only), computed once
+  // per beam (each was needed three times).
+  std::vector<M3<double>> A_x(nb), A_p(nb), A_m(nb), A_out(nb);
   // Every loop below touches each beam's own coordinates only (a node on the wall is one
   // beam's frame origin): work-shared, the same numbers on any number of threads.
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      out[i] = x[i] + alpha * dx[i];
-      xp[i] = x[i] + h * dx[i];
-      xm[i] = x[i] - h * dx[i];
+    for (int b = 0; b < nb; ++b) {
+      for (int i = m.offsets[b]; i < m.offsets[b + 1]; ++i) {
+        out[i] = x[i] + alpha * dx[i];
+        xp[i] = x[i] + h * dx[i];
+        xm[i] = x[i] - h * dx[i];
+      }
+      const int o = m.offsets[b];
+      A_x[b] = m.beams[b].orientation(x.data() + o);
+      A_p[b] = m.beams[b].orientation(&xp[o]);
+      A_m[b] = m.beams[b].orientation(&xm[o]);
+      A_out[b] = m.beams[b].orientation(out.data() + o);
     }
     // Nodes on the wall: the shift that takes the linear position back to the linear
     // distance from the centreline (a second-order correction normal to the hole axis).
@@ -118,11 +131,12 @@ void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& 
     for (int b = 0; b < nb; ++b) {
       const FlexibleBeam& beam = m.beams[b];
       const int o = m.offsets[b];
-      const V3<double> rate = scale(0.5 / h, sub(node2_offset(beam, &xp[o]), node2_offset(beam, &xm[o])));
-      V3<double> target = add(node2_offset(beam, x.data() + o), scale(alpha, rate));
+      const V3<double> rate =
+          scale(0.5 / h, sub(node2_offset(beam, A_p[b], &xp[o]), node2_offset(beam, A_m[b], &xm[o])));
+      V3<double> target = add(node2_offset(beam, A_x[b], x.data() + o), scale(alpha, rate));
       target = add(target, sub(shift[b + 1], shift[b]));
       double* q = out.data() + o;
-      const V3<double> u = mul_t(beam.orientation(q), target);
+      const V3<double> u = mul_t(A_out[b], target);
       q[6] = u[0];
       q[7] = u[1];
       q[8] = u[2] - beam.length();
@@ -131,14 +145,13 @@ void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& 
     // gives the connection its old rotation plus the linear change (reads the frames only).
 #pragma omp for schedule(static)
     for (int b = 0; b < nb - 1; ++b) {
-      const int oa = m.offsets[b], ob = m.offsets[b + 1];
-      const V3<double> rate = scale(
-          0.5 / h, sub(connection_rotation(m, &xp[oa], &xp[ob], b), connection_rotation(m, &xm[oa], &xm[ob], b)));
-      const V3<double> target = add(connection_rotation(m, x.data() + oa, x.data() + ob, b), scale(alpha, rate));
+      const int oa = m.offsets[b];
+      const V3<double> rate = scale(0.5 / h, sub(connection_rotation(A_p[b], &xp[oa], A_p[b + 1]),
+                                                 connection_rotation(A_m[b], &xm[oa], A_m[b + 1])));
+      const V3<double> target = add(connection_rotation(A_x[b], x.data() + oa, A_x[b + 1]), scale(alpha, rate));
       // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
-      const M3<double> r2 =
-          mul(m.beams[b + 1].orientation(out.data() + ob), transposed(rotation_with_small_vector(target)));
-      const V3<double> p = cayley_vector(mul_tn(m.beams[b].orientation(out.data() + oa), r2));
+      const M3<double> r2 = mul(A_out[b + 1], transposed(rotation_with_small_vector(target)));
+      const V3<double> p = cayley_vector(mul_tn(A_out[b], r2));
       for (int i = 0; i < 3; ++i) out[oa + 9 + i] = p[i];
     }
   }

@@ -135,9 +135,14 @@ struct FrameRotation {
 
 inline FrameRotation frame_rotation(const M3<double>& a_ref, const V3<double>& angles) {
   FrameRotation f;
-  f.A = mul_ref(a_ref, cardan_of(angles));
+  const double ca = std::cos(angles[0]), sa = std::sin(angles[0]);
   const double cb = std::cos(angles[1]), sb = std::sin(angles[1]);
   const double cp = std::cos(angles[2]), sp = std::sin(angles[2]);
+  // Rx(a) Ry(b) Rz(phi), as cardan_of, from the sines and cosines computed once.
+  const M3<double> rx{{{1.0, 0.0, 0.0}, {0.0, ca, -sa}, {0.0, sa, ca}}};
+  const M3<double> ry{{{cb, 0.0, sb}, {0.0, 1.0, 0.0}, {-sb, 0.0, cb}}};
+  const M3<double> rz{{{cp, -sp, 0.0}, {sp, cp, 0.0}, {0.0, 0.0, 1.0}}};
+  f.A = mul_ref(a_ref, mul(mul(rx, ry), rz));
   f.G = {{{cp * cb, sp, 0.0}, {-(sp * cb), cp, 0.0}, {sb, 0.0, 1.0}}};
   for (int k = 0; k < 3; ++k) {
     const V3<double> g{f.G[0][k], f.G[1][k], f.G[2][k]};
