@@ -30,7 +30,17 @@ const tdsim_param_spec kParams[] = {
      .max = 0.01,
      .default_text = nullptr,
      .choices = nullptr,
-     .doc = "penetration over which the damper is blended in, so the force is continuous at first touch"}};
+     .doc = "penetration over which the damper is blended in, so the force is continuous at first touch"},
+    {.name = "stiffness_ramp",
+     .type = TDSIM_PARAM_NUMBER,
+     .unit = "m",
+     .default_number = 0.0,
+     .min = 0.0,
+     .max = 0.01,
+     .default_text = nullptr,
+     .choices = nullptr,
+     .doc = "penetration over which the spring is blended in (k delta^2 / (2 ramp), then k (delta - ramp / 2)): "
+            "the stiffness is continuous at first touch; 0 (default): N = k delta from first touch"}};
 }  // namespace
 
 TDSIM_DEFINE_PLUGIN(TDSIM_KIND_CONTACT, tdsim::ContactLaw, tdsim::plugins::CircleCylinder,

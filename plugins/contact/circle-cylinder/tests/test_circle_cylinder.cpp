@@ -82,12 +82,33 @@ TEST(CircleCylinder, ReadsItsParametersAndRejectsBadOnes) {
   p.set_number("stiffness", 2e7);
   p.set_number("damping", 0.0);
   p.set_number("damping_ramp", 1e-4);
+  p.set_number("stiffness_ramp", 0.0);
   const CircleCylinder law(p);
   EXPECT_DOUBLE_EQ(law.parameters().stiffness, 2e7);
   EXPECT_NEAR(law.evaluate(input(1e-3, 1.0)).normal_force, 2e4, 1e-9);  // no damper
   EXPECT_THROW(CircleCylinder(CircleCylinderParameters{0.0, 1e4, 1e-5}), std::invalid_argument);
   EXPECT_THROW(CircleCylinder(CircleCylinderParameters{1e8, -1.0, 1e-5}), std::invalid_argument);
   EXPECT_THROW(CircleCylinder(CircleCylinderParameters{1e8, 1e4, 0.0}), std::invalid_argument);
+  EXPECT_THROW(CircleCylinder(CircleCylinderParameters{1e8, 1e4, 1e-5, -1e-6}), std::invalid_argument);
+}
+
+// With a stiffness ramp delta_k the spring is k delta^2 / (2 delta_k) below delta_k and
+// k (delta - delta_k / 2) beyond: force and stiffness continuous at first touch and at
+// delta_k, the stiffness k once engaged.
+TEST(CircleCylinder, StiffnessRampIsTheC1OnsetOfTheSpring) {
+  const double k = 1e8, dk = 1e-5;
+  const CircleCylinder law(CircleCylinderParameters{k, 0.0, 1e-5, dk});
+  EXPECT_NEAR(law.evaluate(input(0.5 * dk, 0.0)).normal_force, k * 0.25 * dk * dk / (2.0 * dk), 1e-9);
+  EXPECT_NEAR(law.evaluate(input(0.5 * dk, 0.0)).dforce_dpenetration, 0.5 * k, 1e-6);
+  EXPECT_NEAR(law.evaluate(input(1e-4, 0.0)).normal_force, k * (1e-4 - 0.5 * dk), 1e-9);
+  EXPECT_NEAR(law.evaluate(input(1e-4, 0.0)).dforce_dpenetration, k, 1e-6);
+  for (double at : {0.0, dk}) {  // both sides of the kinks of the plain law
+    const auto below = law.evaluate(input(at * (1.0 - 1e-9) + 1e-18, 0.0));
+    const auto above = law.evaluate(input(at * (1.0 + 1e-9) + 2e-18, 0.0));
+    EXPECT_NEAR(below.normal_force, above.normal_force, 1e-5) << at;  // k times the 2e-14 m apart
+    EXPECT_NEAR(below.dforce_dpenetration, above.dforce_dpenetration, 1e-3 * k) << at;
+  }
+  for (const auto& r : tdsim::app::check_contact_law(law)) EXPECT_TRUE(r.passed) << r.check << ": " << r.detail;
 }
 
 TEST(CircleCylinder, PassesTheConformanceSuiteAwayFromItsDefaults) {
