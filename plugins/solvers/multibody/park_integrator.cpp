@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace tdsim::multibody {
 
@@ -165,13 +164,6 @@ bool ParkIntegrator::step(double h) {
       dmax = std::max(dmax, std::abs(cu_dx_[i]));
     }
     if (!ok) break;
-    if (std::getenv("TDSIM_TRACE")) {
-      int imax = 0, rmax = 0;
-      for (int i = 0; i < n; ++i) if (std::abs(cu_dx_[i]) > std::abs(cu_dx_[imax])) imax = i;
-      for (int i = 0; i < n; ++i) if (std::abs(R[i]) > std::abs(R[rmax])) rmax = i;
-      auto beam_of = [&](int i) { int b = 0; while (b + 1 < sys_.model().beam_count() && sys_.model().offsets[b + 1] <= i) ++b; return b; };
-      std::fprintf(stderr, "TRACE h=%g it=%d norm=%.3e rmax=%.3e@%d.%d dmax=%.3e beam=%d coord=%d refresh=%d jac=%d\n", h, it, std::sqrt(norm), std::abs(R[rmax]), beam_of(rmax), rmax - sys_.model().offsets[beam_of(rmax)], dmax, beam_of(imax), imax - sys_.model().offsets[beam_of(imax)], (int)refresh, jacobians);
-    }
     consistent_update(sys_.model(), wall_contacts(sys_), x_, cu_dx_, 1.0, cu_x_, sys_.threads());
     for (int i = 0; i < n; ++i) {
       const double consistent = (cu_x_[i] - xhat_[i] - beta * vhat_[i]) / b2;
