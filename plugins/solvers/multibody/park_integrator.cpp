@@ -129,18 +129,18 @@ bool ParkIntegrator::step(double h) {
     if (refresh && !solver_.factor(sys_.values().data())) break;
     if (!solver_.solve(rhs_.data())) break;
     if (!refresh && it > 0) {
-      // A correction from the old matrix that is not much smaller than the one before
-      // says the old matrix no longer describes the system here: it is not taken, the
+      // A correction from the old matrix that is not at least half the one before says
+      // the old matrix no longer describes the system here: it is not taken, the
       // matrix is refreshed at this point and the correction solved again. Taken, such
       // corrections were mostly garbage: near rest the residual is at its roundoff floor
       // (a few tenths of a newton from the bottom hole assembly's 5e10 N/m connections)
       // and the old matrix turned it into spin corrections of 1e-4 to 3e-3 rad, which
       // raised the residual a thousandfold and cost two to six more iterations a step
-      // (erd-10km rotary drilling: 1315 iterations, 702 matrices to 691 and 437; 1 thread
-      // 19.6-22.6 s to 11.5 s).
+      // (erd-10km rotary drilling: 1315 iterations, 702 matrices to 691 and 501 (with the
+      // threshold 0.2 then); 1 thread 19.6-22.6 s to 11.5 s).
       double d = 0.0;
       for (int i = 0; i < n; ++i) d = std::max(d, std::abs(beta * beta * rhs_[i]));
-      if (d > 0.2 * previous) {
+      if (d > 0.5 * previous) {
         refresh = true;
         sys_.evaluate(x_.data(), v_.data(), a.data(), true, 1.0, beta, beta * beta);
         ++jacobians;
@@ -180,7 +180,10 @@ bool ParkIntegrator::step(double h) {
       ++it;
       break;
     }
-    refresh = it > 0 && dmax > 0.2 * previous;
+    // Modified Newton: the old matrix is kept while the corrections at least halve (with
+    // 0.2, five times smaller, erd-10km's three operations took 1607 matrices against 1348,
+    // its first 3000 m, 6000 m and 8000 m 1142 against 1029, for about the same iterations).
+    refresh = it > 0 && dmax > 0.5 * previous;
     previous = dmax;
   }
   last_iterations_ = it;

@@ -11,9 +11,9 @@
 // every change of the step size. Step control: a Newton failure (no convergence,
 // non-finite values, a singular matrix) retries the step with h / 2; after a run of easy
 // steps (3 in a row with <= easy_iterations) h doubles up to h_max. The Newton matrix is
-// refreshed at the first iteration of a step and whenever a correction is not at least
-// five times smaller than the one before (modified Newton; such a correction is not taken
-// but solved again with the matrix refreshed at that point). Each correction is taken as a
+// refreshed at the first iteration of a step and whenever a correction is not at most
+// half the one before (modified Newton; such a correction is not taken but solved again
+// with the matrix refreshed at that point). Each correction is taken as a
 // consistent update (consistent_update.h), the accelerations following from the positions.
 // A correction that raises the residual norm is watched (a Newton step from the trial point, with its Jacobian, is
 // taken before judging it: a contact the full step closes is invisible to the Jacobian of
