@@ -61,13 +61,13 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
   ModeRows Jpw = sum_j_psi_;
   BeamVector h = BeamVector::Zero(n);  // in xi
   for (const ModeSample& s : modes_->samples()) {
-    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi * w;
+    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi.lazyProduct(w);
     const Eigen::Matrix3d ut = skew(u);
     m += s.mass;
     S += s.mass * u;
     Jpp += s.mass * ut.transpose() * ut;
     Jpw.noalias() += (s.mass * ut) * s.phi;
-    const Eigen::Vector3d pw = s.phi * wd;
+    const Eigen::Vector3d pw = s.phi.lazyProduct(wd);
     const Eigen::Vector3d gamma = om.cross(om.cross(u)) + 2.0 * om.cross(pw);
     h.segment<3>(0) += s.mass * gamma;  // rotated by A below
     h.segment<3>(3) += s.mass * ut * gamma;
@@ -104,9 +104,9 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, const Frame
   const int H = modes_->count();
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, H), wd(qd + 6, H);
   Eigen::Map<Eigen::VectorXd> fw(f + 6, H);
-  fw -= stiffness_ * w + damping_ * wd;
+  fw -= stiffness_.lazyProduct(w) + damping_.lazyProduct(wd);
   {  // second-order axial strain: U += k_a (w2 g + g^2 / 2)
-    const BeamVector Gw = geometric_ * w;
+    const BeamVector Gw = geometric_.lazyProduct(w);
     const double g = 0.5 * w.dot(Gw), e = w[2] + g;
     fw -= axial_stiffness_ * (e * Gw);
     fw[2] -= axial_stiffness_ * g;
@@ -121,7 +121,7 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, const Frame
   for (const ModeSample& s : modes_->samples()) {
     const Eigen::Vector3d F(0, 0, weight_per_length_ * s.mass / mu);
     const Eigen::Vector3d Fb = A.transpose() * F;
-    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi * w;
+    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi.lazyProduct(w);
     total += F;
     qpi += u.cross(Fb);
     qw += s.phi.transpose() * Fb;
@@ -150,7 +150,7 @@ void FlexibleBeam::add_gravity_stiffness(const double* q, const FrameRotation& f
   for (const ModeSample& s : modes_->samples()) {
     const Eigen::Vector3d F(0, 0, weight_per_length_ * s.mass / mu);
     const Eigen::Vector3d Fb = A.transpose() * F;
-    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi * w;
+    const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi.lazyProduct(w);
     const Eigen::Matrix3d FbxG = skew(Fb) * G;
     qpi += u.cross(Fb);
     dqpi_dth += skew(u) * FbxG;
@@ -174,7 +174,7 @@ double FlexibleBeam::strain_energy(const double* q) const {
 
 BeamMatrix FlexibleBeam::elastic_hessian(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
-  const BeamVector Gw = geometric_ * w;
+  const BeamVector Gw = geometric_.lazyProduct(w);
   const double g = 0.5 * w.dot(Gw), e = w[2] + g;
   BeamMatrix h = stiffness_ + axial_stiffness_ * (e * geometric_ + Gw * Gw.transpose());
   h.col(2) += axial_stiffness_ * Gw;

@@ -263,7 +263,7 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     if (i == nb - 1 && bit_contact_ >= 0)
       for (int k = 0; k < 12; ++k) Q[k] += contact_q_[bit_contact_][k];
     Eigen::Map<Eigen::VectorXd> R(residual_.data() + o, ni);
-    R.noalias() = inertia_[i].mass * Eigen::Map<const Eigen::VectorXd>(a + o, ni);
+    R.noalias() = inertia_[i].mass.lazyProduct(Eigen::Map<const Eigen::VectorXd>(a + o, ni));
     R += inertia_[i].forces - Q;
     if (i == 0) {
       for (int k = 0; k < 6; ++k) {
@@ -347,7 +347,7 @@ void SystemAssembly::add_external_damping(int beam, const double* v, double sign
   const double c = sign * model_.external_damping;
   const Eigen::Map<const Eigen::VectorXd> vb(v + o, n);
   if (damping_reference_.empty()) {
-    out.noalias() += c * (inertia_[beam].mass * vb);
+    out.noalias() += c * inertia_[beam].mass.lazyProduct(vb);
     return;
   }
   const Eigen::Matrix<double, 6, 1> rel = vb.head<6>() - Eigen::Map<const Eigen::VectorXd>(damping_reference_.data() + o, 6);
