@@ -66,21 +66,21 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
     m += s.mass;
     S += s.mass * u;
     Jpp += s.mass * ut.transpose() * ut;
-    Jpw.noalias() += (s.mass * ut) * s.phi;
+    Jpw.noalias() += (s.mass * ut).lazyProduct(s.phi);
     const Eigen::Vector3d pw = s.phi.lazyProduct(wd);
     const Eigen::Vector3d gamma = om.cross(om.cross(u)) + 2.0 * om.cross(pw);
     h.segment<3>(0) += s.mass * gamma;  // rotated by A below
     h.segment<3>(3) += s.mass * ut * gamma;
-    h.segment(6, H).noalias() += s.phi.transpose() * (s.mass * gamma);
+    h.segment(6, H).noalias() += s.phi.transpose().lazyProduct(s.mass * gamma);
   }
   h.segment<3>(0) = A * h.segment<3>(0).eval();
-  const Eigen::Vector3d Om = sum_j_.asDiagonal() * om + Eigen::Vector3d(sum_j_psi_ * wd);
+  const Eigen::Vector3d Om = sum_j_.asDiagonal() * om + Eigen::Vector3d(sum_j_psi_.lazyProduct(wd));
   h.segment<3>(3) += om.cross(Om);
 
   BeamMatrix Mx = BeamMatrix::Zero(n, n);
   Mx.block<3, 3>(0, 0) = m * Eigen::Matrix3d::Identity();
   Mx.block<3, 3>(0, 3) = -A * skew(S);
-  Mx.block(0, 6, 3, H) = A * sum_m_phi_;
+  Mx.block(0, 6, 3, H) = A.lazyProduct(sum_m_phi_);
   Mx.block<3, 3>(3, 3) = Jpp;
   Mx.block(3, 6, 3, H) = Jpw;
   Mx.block(6, 6, H, H) = mww_;
@@ -90,12 +90,12 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
 
   // xi = B qd: B = diag(I, G, I), so B^T Mx B only turns the angle rows and columns by G.
   out.mass = Mx;
-  out.mass.middleRows<3>(3) = G.transpose() * Mx.middleRows<3>(3);
-  out.mass.middleCols<3>(3) = out.mass.middleCols<3>(3) * G;
+  out.mass.middleRows<3>(3) = G.transpose().lazyProduct(Mx.middleRows<3>(3));
+  out.mass.middleCols<3>(3) = out.mass.middleCols<3>(3).lazyProduct(G).eval();
   out.mass = 0.5 * (out.mass + out.mass.transpose()).eval();
   // B^T (Mx B' qd + h), B' qd = (0, G' qd_angles, 0).
   BeamVector f = h;
-  f.noalias() += Mx.middleCols<3>(3) * Eigen::Vector3d(gdot[0], gdot[1], gdot[2]);
+  f.noalias() += Mx.middleCols<3>(3).lazyProduct(Eigen::Vector3d(gdot[0], gdot[1], gdot[2]));
   f.segment<3>(3) = G.transpose() * f.segment<3>(3).eval();
   out.forces = f;
 }
@@ -124,7 +124,7 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, const Frame
     const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi.lazyProduct(w);
     total += F;
     qpi += u.cross(Fb);
-    qw += s.phi.transpose() * Fb;
+    qw.noalias() += s.phi.transpose().lazyProduct(Fb);
   }
   const Eigen::Vector3d qth = G.transpose() * qpi;
   for (int i = 0; i < 3; ++i) {
@@ -154,15 +154,15 @@ void FlexibleBeam::add_gravity_stiffness(const double* q, const FrameRotation& f
     const Eigen::Matrix3d FbxG = skew(Fb) * G;
     qpi += u.cross(Fb);
     dqpi_dth += skew(u) * FbxG;
-    dqpi_dw -= skew(Fb) * s.phi;
-    dfw_dth += s.phi.transpose() * FbxG;
+    dqpi_dw.noalias() -= skew(Fb).lazyProduct(s.phi);
+    dfw_dth.noalias() += s.phi.transpose().lazyProduct(FbxG);
   }
   const Eigen::Matrix3d dG_db = to_eigen(frame.dG[1]), dG_dp = to_eigen(frame.dG[2]);
   Eigen::Matrix3d dfth_dth = G.transpose() * dqpi_dth;
   dfth_dth.col(1) += dG_db.transpose() * qpi;
   dfth_dth.col(2) += dG_dp.transpose() * qpi;
   D.block(3, 3, 3, 3) -= scale * dfth_dth;
-  D.block(3, 6, 3, H) -= scale * (G.transpose() * dqpi_dw);
+  D.block(3, 6, 3, H) -= scale * G.transpose().lazyProduct(dqpi_dw);
   D.block(6, 3, H, 3) -= scale * dfw_dth;
 }
 
