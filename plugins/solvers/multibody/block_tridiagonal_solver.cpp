@@ -189,7 +189,7 @@ bool BlockTridiagonalSolver::solve(double* rhs_solution) {
   }
   ++fallbacks_;
   if (!fallback_factored_) {
-    sys_.fill_compressed_values();  // (a no-op copy when every evaluation fills them)
+    sys_.fill_compressed_values();
     if (!fallback_->factor(sys_.values().data())) {
       error_ = "block-tridiagonal: fallback: " + fallback_->last_error();
       return false;

@@ -41,7 +41,7 @@ FlexibleBeam::FlexibleBeam(std::shared_ptr<const BeamModes> modes, const M3<doub
 }
 
 M3<double> FlexibleBeam::orientation(const double* q) const {
-  return mul_ref(a_ref_, cardan(V3<double>{q[3], q[4], q[5]}));
+  return mul_ref(a_ref_, cardan_of(V3<double>{q[3], q[4], q[5]}));
 }
 
 void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const {

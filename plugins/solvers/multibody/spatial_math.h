@@ -97,28 +97,12 @@ template <int N, class F> inline M3<Dual<N>> through_three(const V3<Dual<N>>& in
 template <class T> inline M3<T> cardan_of(const V3<T>& angles) {
   return mul(mul(rot_x(angles[0]), rot_y(angles[1])), rot_z(angles[2]));
 }
-template <class T> inline M3<T> cardan(const V3<T>& angles) { return cardan_of(angles); }
-template <int N> inline M3<Dual<N>> cardan(const V3<Dual<N>>& angles) {
-  return through_three(angles, [](const V3<Dual<3>>& a) { return cardan_of(a); });
-}
 
 // omega_body = G * angle rates for A = Rx(a) Ry(b) Rz(phi).
 template <class T> inline M3<T> angular_velocity_matrix(const V3<T>& angles) {
   const T cb = cos(angles[1]), sb = sin(angles[1]);
   const T cp = cos(angles[2]), sp = sin(angles[2]);
   return {{{cp * cb, sp, T(0.0)}, {-(sp * cb), cp, T(0.0)}, {sb, T(0.0), T(1.0)}}};
-}
-
-// d/dt (G) * angle rates, the convective part of the body angular acceleration.
-inline V3<double> angular_velocity_matrix_rate_times(const V3<double>& angles, const V3<double>& rates) {
-  const double cb = std::cos(angles[1]), sb = std::sin(angles[1]);
-  const double cp = std::cos(angles[2]), sp = std::sin(angles[2]);
-  const double db = rates[1], dp = rates[2];
-  // dG/dt columns times rates.
-  const double g00 = -sp * dp * cb - cp * sb * db, g01 = cp * dp;
-  const double g10 = -cp * dp * cb + sp * sb * db, g11 = -sp * dp;
-  const double g20 = cb * db;
-  return {g00 * rates[0] + g01 * rates[1], g10 * rates[0] + g11 * rates[1], g20 * rates[0]};
 }
 
 // A beam frame's rotation at its angles with everything the elements need of it, computed

@@ -105,7 +105,6 @@ SystemAssembly::SystemAssembly(const MultibodyModel& model, int threads) : model
   values_.assign(row_index_.size(), 0.0);
   residual_.assign(n, 0.0);
   forces_.assign(n, 0.0);
-  tmp_v_.assign(n, 0.0);
   inertia_.resize(nb);
   frames_.resize(nb);
   own_.resize(nb);
@@ -198,7 +197,8 @@ void SystemAssembly::evaluate_connections(const double* x, const double* v, bool
     }
     seed(xa + 3, va + 3, x + oa + 3, v + oa + 3, 9, 0, beta_x, beta_v);
     seed(xb, vb, x + ob, v + ob, 6, 9, beta_x, beta_v);
-    const ConnectionLoads<D> L = multibody::connection_loads<D>(p, frames_[j], a.length(), frames_[j + 1], xa, va, xb, vb);
+    const ConnectionLoads<D> L =
+        multibody::connection_loads<D>(p, frames_[j], a.length(), frames_[j + 1], xa, va, xb, vb);
     ConnectionLoads<double>& out = conn_[j];
     Eigen::Matrix<double, 18, 18>& J = conn_jac_[j];
     for (int i = 0; i < 18; ++i) {
@@ -224,11 +224,11 @@ void SystemAssembly::evaluate_contacts(const double* x, const double* v, bool ja
     const int o = model_.offsets[s.beam];
     if (jacobian) {
       if (s.node == 1)
-        contact_dual<6>(model_, s, frames_[s.beam], x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
-                        contact_res_[k]);
+        contact_dual<6>(model_, s, frames_[s.beam], x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k],
+                        contact_jac_[k], contact_res_[k]);
       else
-        contact_dual<12>(model_, s, frames_[s.beam], x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k], contact_jac_[k],
-                         contact_res_[k]);
+        contact_dual<12>(model_, s, frames_[s.beam], x + o, v + o, contact_md_[k], beta_x, beta_v, contact_q_[k],
+                         contact_jac_[k], contact_res_[k]);
       continue;
     }
     V3<double> P, Pr, om;
@@ -325,6 +325,7 @@ void SystemAssembly::copy_columns_of_beam(int j) const {
 }
 
 void SystemAssembly::fill_compressed_values() const {
+  if (compressed_each_evaluation_) return;  // every matrix evaluation filled them already
   for (int j = 0; j < model_.beam_count(); ++j) copy_columns_of_beam(j);
 }
 

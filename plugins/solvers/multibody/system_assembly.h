@@ -43,7 +43,7 @@ class SystemAssembly {
   // The matrix in compressed columns (pattern col_ptr / row_index). Filled by every matrix
   // evaluation unless set_compressed_values(false): the block-tridiagonal solver reads the
   // blocks and needs these values only for its rare fallback, which calls
-  // fill_compressed_values() first (copying 7.5 MB per evaluation on erd-10km was a third
+  // fill_compressed_values() first (nothing to do when every evaluation fills them) (copying 7.5 MB per evaluation on erd-10km was a third
   // of the assembly).
   const std::vector<double>& values() const { return values_; }
   void set_compressed_values(bool each_evaluation) { compressed_each_evaluation_ = each_evaluation; }
@@ -111,7 +111,6 @@ class SystemAssembly {
   std::vector<int> contact_at_node1_;                  // per beam: contact index or -1
   int bit_contact_ = -1;
   std::array<double, 6> top_reaction_{};
-  std::vector<double> tmp_v_;
   const double* x_eval_ = nullptr;  // positions of the evaluation in progress
   std::vector<double> damping_reference_;
   // S with S w = the rate of the node-2 coordinates (w[0..5]) of a shape fixed in space
