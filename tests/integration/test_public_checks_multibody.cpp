@@ -46,14 +46,14 @@ std::string algorithm() {
 }
 
 fs::path run_case(const std::string& name, const std::string& tag = "summary",
-                  const std::string& chosen_algorithm = algorithm()) {
+                  const std::string& chosen_algorithm = algorithm(), const std::string& more = "") {
   const fs::path out = fs::path(TDSIM_TEST_BINARY_DIR) / "public-checks-multibody" / (name + "-" + tag);
   fs::remove_all(out);
   const std::string command = std::string("\"") + TDSIM_PROGRAM + "\" run \"" + (kChecks / (name + ".yaml")).string() +
                               "\" --engine multibody --out \"" + out.string() +
                               "\" --quiet --threads 1 --set models.multibody.beams_per_joint=1"
                               " --set models.multibody.algorithm=" +
-                              chosen_algorithm;
+                              chosen_algorithm + more;
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << command;
   return out;
@@ -109,7 +109,11 @@ TEST_P(PublicChecksMultibody, SummaryMatchesExpected) {
 // issue's tolerance: 0.5 % on hook load and surface torque), on all four operations of
 // s-well. Measured: within 0.01 %, in 0.4-1.7 s per operation against 5-6 s.
 TEST(PublicChecksMultibodyStaticNewton, AgreesWithThreeStepOnSWell) {
-  const json three = read_json(run_case("s-well", "three-step", "three-step") / "summary.json");
+  // Three-step by the paper's integration to rest (its default, Newton's solve on the
+  // way, would make this no comparison).
+  const json three =
+      read_json(run_case("s-well", "three-step", "three-step", " --set models.multibody.equilibrium=integration") /
+                "summary.json");
   const json direct = read_json(run_case("s-well", "static-newton", "static-newton") / "summary.json");
   ASSERT_EQ(three.at("results").size(), direct.at("results").size());
   for (std::size_t i = 0; i < three.at("results").size(); ++i) {

@@ -141,6 +141,30 @@ std::string integrated_states_note(const SystemAssembly& sys, Algorithm algorith
   return buf;
 }
 
+// Three-step's way to the equilibrium by static-newton's solve (Equilibrium::Newton): x
+// moves there if the solve converges and stays at the static chain's start if not (the
+// integration then takes the whole way, as the paper's algorithm does). With friction
+// from the beams' own motion (the first way) there is no static equilibrium to solve for.
+// Returns what the run's message says of it.
+std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemAssembly& sys, LinearSolver& solver,
+                                  AlignedVector& x) {
+  if (first_way) return "; equilibrium: by integration (friction from the motion)";
+  AlignedVector solved = x;
+  StaticNewtonOptions so;
+  so.residual_tolerance = opt.integrator.residual_tol;
+  const StaticNewtonReport sr = solve_static(sys, solver, solved, so);
+  char buf[200];
+  if (sr.converged) {
+    x = std::move(solved);
+    std::snprintf(buf, sizeof buf, "; equilibrium: Newton, %d iterations, then the integration to rest", sr.iterations);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "; equilibrium: by integration (Newton did not converge in %d iterations, residual %.3g N)",
+                  sr.iterations, sr.residual);
+  }
+  return buf;
+}
+
 EngineResult run_static_newton(const Operation& op, const RunOptions& opt, SystemAssembly& sys, LinearSolver& solver,
                                AlignedVector& x, const std::string& note) {
   const int n = sys.size();
@@ -341,6 +365,8 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     note = start_from_static_chain(c, op, src, model, opt.model.beams_per_joint, *ctx.friction, ctx.contact, x);
   if (opt.imperfection_amplitude > 0.0) apply_imperfection(model, opt.imperfection_amplitude, opt.imperfection_seed, x);
   if (opt.algorithm == Algorithm::StaticNewton) return run_static_newton(op, opt, sys, *solver, x, note);
+  if (opt.algorithm == Algorithm::ThreeStep && opt.equilibrium == Equilibrium::Newton)
+    note += newton_to_equilibrium(opt, first_way, sys, *solver, x);
   return run_integration(op, ctx, opt, sys, *solver, x, note);
 }
 

@@ -18,10 +18,18 @@ namespace tdsim::multibody {
 enum class Algorithm { ThreeStep, Dynamic, StaticNewton };
 const char* algorithm_name(Algorithm a);  // "three-step" | "dynamic" | "static-newton"
 
+// How three-step goes from the static chain's start to the equilibrium under the
+// operation's loads. The paper integrates the equations of motion to rest; from a start
+// that near the equilibrium, static-newton's solve gets there in 10-20 iterations where the
+// integration takes 600-750 (erd-10km), and the integration then only confirms rest (and
+// goes on from there where the equilibrium is unstable, or where Newton did not converge).
+enum class Equilibrium { Newton, Integration };
+
 // The engine's parameters (the plugin's Settings): each declared once, in the Visit of
 // the struct it belongs to.
 struct RunOptions {
   Algorithm algorithm = Algorithm::ThreeStep;
+  Equilibrium equilibrium = Equilibrium::Newton;  // three-step only
   std::string linear_solver = "block-tridiagonal";
   ModelOptions model;
   IntegratorOptions integrator;
@@ -36,6 +44,10 @@ struct RunOptions {
               {"static-newton", Algorithm::StaticNewton}},
              "three-step: start from the static chain (paper 3.2); dynamic: from the unloaded string; "
              "static-newton: the equilibrium directly (pseudo-transient Newton from the three-step start)");
+    v.choice(TDSIM_PARAM(equilibrium), {{"newton", Equilibrium::Newton}, {"integration", Equilibrium::Integration}},
+             "three-step's way from the static chain's start to the equilibrium: newton (static-newton's solve, "
+             "then the integration confirms rest; from the static chain's start if Newton does not converge) or "
+             "integration (the paper's: the equations of motion integrated to rest, 30-50x slower)");
     v.text(TDSIM_PARAM(linear_solver),
            "block-tridiagonal (the chain's own two-ended block elimination, KLU behind it) or a linear-solver "
            "plugin (klu, umfpack, banded, eigen-lu) for the Newton matrix");

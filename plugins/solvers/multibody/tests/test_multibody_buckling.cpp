@@ -233,7 +233,9 @@ TEST(MultibodyBuckling, InclinedAboveTheHelicalLimitWinds) {
 TEST(MultibodyBuckling, StaticNewtonAgreesWithThreeStepOnABuckledString) {
   const double mu = 0.1;
   const std::string yaml = straight_case(90, 120, 350e3, mu);
-  const EngineResult three = run(yaml, options(Algorithm::ThreeStep));
+  RunOptions integrated = options(Algorithm::ThreeStep);  // the paper's way to rest, not Newton's
+  integrated.equilibrium = Equilibrium::Integration;
+  const EngineResult three = run(yaml, integrated);
   const EngineResult direct = run(yaml, options(Algorithm::StaticNewton));
   ASSERT_TRUE(three.converged) << three.message;
   ASSERT_TRUE(direct.converged) << direct.message;

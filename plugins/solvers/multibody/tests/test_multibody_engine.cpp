@@ -183,7 +183,11 @@ TEST(MultibodyEngine, AllThreeAlgorithmsReachTheSameEquilibrium) {
   Plugins plugins;
   const Case c = testing::case_from_yaml(kShortCurvedCase);
   const EngineResult dyn = run_operation(c, c.operations[0], plugins.context(1), quick(Algorithm::Dynamic));
-  const EngineResult three = run_operation(c, c.operations[0], plugins.context(1), quick(Algorithm::ThreeStep));
+  // Three-step by the paper's integration to rest: its default, Newton's solve on the way
+  // to the equilibrium, would make the comparison with static-newton no comparison.
+  RunOptions integrated = quick(Algorithm::ThreeStep);
+  integrated.equilibrium = Equilibrium::Integration;
+  const EngineResult three = run_operation(c, c.operations[0], plugins.context(1), integrated);
   const EngineResult direct = run_operation(c, c.operations[0], plugins.context(1), quick(Algorithm::StaticNewton));
   ASSERT_TRUE(dyn.converged) << dyn.message;
   ASSERT_TRUE(three.converged) << three.message;

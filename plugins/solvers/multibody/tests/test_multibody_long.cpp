@@ -18,6 +18,7 @@ TEST(MultibodyBucklingLong, StaticNewtonAgreesWithThreeStepOnHorizontalBuckling)
   const Operation& slide = c.operations.at(0);
   ASSERT_EQ(slide.type, OperationType::SlideDrilling);
   RunOptions three, direct;
+  three.equilibrium = Equilibrium::Integration;  // the paper's way to rest, not Newton's
   direct.algorithm = Algorithm::StaticNewton;
   const EngineResult a = run_operation(c, slide, plugins.context(1), three);
   const EngineResult b = run_operation(c, slide, plugins.context(1), direct);
