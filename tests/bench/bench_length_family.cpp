@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "tdsim/host/analysis.h"
@@ -23,8 +24,9 @@ constexpr int kLengthCount = 5;
 struct EngineChoice {
   const char* label;
   const char* engine;
-  const char* algorithm;  // multibody only
-  const char* stability;  // multibody only
+  const char* algorithm;              // multibody only
+  const char* stability;              // multibody only
+  const char* equilibrium = nullptr;  // three-step only: newton (the default) or integration
 };
 const EngineChoice kEngines[] = {
     {"softstring", "softstring", nullptr, nullptr},
@@ -32,8 +34,9 @@ const EngineChoice kEngines[] = {
     {"static-newton", "multibody", "static-newton", "false"},
     {"static-newton+stability", "multibody", "static-newton", "true"},
     {"three-step", "multibody", "three-step", "true"},
+    {"three-step (integration)", "multibody", "three-step", "true", "integration"},
 };
-constexpr int kEngineCount = 5;
+constexpr int kEngineCount = 6;
 
 std::string case_path(int length) {
   const std::string km = kLengths[length];
@@ -50,19 +53,24 @@ tdsim::Case length_case(int length, const EngineChoice& e) {
     sel.key_path = "models.multibody";
     sel.parameters["algorithm"] = {e.algorithm, "models.multibody.algorithm", 0};
     sel.parameters["stability"] = {e.stability, "models.multibody.stability", 0};
+    if (e.equilibrium) sel.parameters["equilibrium"] = {e.equilibrium, "models.multibody.equilibrium", 0};
   }
   return c;
 }
 
 // The multibody run's Newton iterations, from its message ("static-newton: 12 iterations",
-// "three-step: ... 40 Newton iterations"); 0 for the other engines.
+// "three-step: ... 40 Newton iterations ...; equilibrium: Newton, 10 iterations"): the
+// integration's and the equilibrium solve's together; 0 for the other engines.
 double newton_iterations(const std::string& message) {
   long n = 0;
   if (std::sscanf(message.c_str(), "static-newton: %ld iterations", &n) == 1) return static_cast<double>(n);
   const auto at = message.find(" Newton iterations");
   if (at == std::string::npos) return 0.0;
   auto from = message.rfind(' ', at - 1);
-  return std::stod(message.substr(from + 1, at - from - 1));
+  double total = std::stod(message.substr(from + 1, at - from - 1));
+  if (const auto eq = message.find("equilibrium: Newton, "); eq != std::string::npos)
+    total += std::atof(message.c_str() + eq + std::strlen("equilibrium: Newton, "));
+  return total;
 }
 
 // Args: engine (kEngines), length (kLengths), operation index.
@@ -86,14 +94,15 @@ void BM_LengthFamily(benchmark::State& state) {
   state.counters["newton_iterations"] = newton_iterations(record.result.message);
 }
 
-// Three-step integrates a transient: on the long strings it takes minutes per operation,
-// so it runs on the short ones only (TDSIM_BENCH_THREE_STEP_KM, default 5 km and below).
+// Three-step by the paper's integration to rest takes minutes per operation on the long
+// strings, so it runs on the short ones only (TDSIM_BENCH_THREE_STEP_KM, default 5 km and
+// below); three-step by Newton's equilibrium runs on every length.
 void Arguments(benchmark::internal::Benchmark* b) {
   double three_step_km = 5.0;
   if (const char* cap = std::getenv("TDSIM_BENCH_THREE_STEP_KM")) three_step_km = std::atof(cap);
   for (int e = 0; e < kEngineCount; ++e)
     for (int l = 0; l < kLengthCount; ++l) {
-      if (std::string(kEngines[e].label) == "three-step" && std::stod(kLengths[l]) > three_step_km) continue;
+      if (kEngines[e].equilibrium && std::stod(kLengths[l]) > three_step_km) continue;
       for (int op = 0; op < 3; ++op) b->Args({e, l, op});
     }
 }

@@ -132,6 +132,22 @@ BeamModes::BeamModes(const BeamSection& sec, int normal_modes, int elements) : s
       samples_.push_back(std::move(smp));
     }
   }
+  ModeInvariants& inv = invariants_;
+  inv.sum_m_phi = ModeRows::Zero(3, H);
+  inv.mww = BeamMatrix::Zero(H, H);
+  inv.sum_j_psi = ModeRows::Zero(3, H);
+  inv.sum_j.setZero();
+  inv.geometric = BeamMatrix::Zero(H, H);
+  const double mu = sec.mass_per_length;
+  for (const ModeSample& s : samples_) {
+    // Slopes: ux' = theta_y, uy' = -theta_x.
+    const double ds = s.mass / mu;
+    inv.geometric += ds * (s.psi.row(0).transpose() * s.psi.row(0) + s.psi.row(1).transpose() * s.psi.row(1));
+    inv.sum_m_phi += s.mass * s.phi;
+    inv.mww += s.mass * s.phi.transpose() * s.phi + s.psi.transpose() * s.rotary.asDiagonal() * s.psi;
+    inv.sum_j_psi += s.rotary.asDiagonal() * s.psi;
+    inv.sum_j += s.rotary;
+  }
 }
 
 }  // namespace tdsim::multibody

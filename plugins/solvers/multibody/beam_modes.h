@@ -48,6 +48,17 @@ struct ModeSample {
   ModeRows psi;            // 3 x H: elastic rotation per modal coordinate
 };
 
+// The inertia and geometric-stiffness integrals over the samples that do not depend on
+// the modal coordinates: one set per distinct beam, shared by every beam of the section
+// (a 10 km string has two thousand beams and a handful of sections).
+struct ModeInvariants {
+  BeamMatrix geometric;   // G (H x H): integral of the lateral slope shapes, ux'^2 + uy'^2
+  ModeRows sum_m_phi;     // 3 x H: Sum m Phi
+  BeamMatrix mww;         // H x H: Sum m Phi^T Phi + Psi^T J Psi
+  ModeRows sum_j_psi;     // 3 x H: Sum J Psi
+  Eigen::Vector3d sum_j;  // Sum J
+};
+
 class BeamModes {
  public:
   // normal_modes extra fixed-interface modes; elements of the finite-element model (0: a
@@ -60,12 +71,14 @@ class BeamModes {
   const Eigen::MatrixXd& stiffness() const { return stiffness_; }    // H x H modal stiffness
   const Eigen::MatrixXd& modal_mass() const { return modal_mass_; }  // H x H, elastic part only
   const std::vector<ModeSample>& samples() const { return samples_; }
+  const ModeInvariants& invariants() const { return invariants_; }
   double mass() const { return section_.mass_per_length * section_.length; }
 
  private:
   BeamSection section_;
   Eigen::MatrixXd stiffness_, modal_mass_;
   std::vector<ModeSample> samples_;
+  ModeInvariants invariants_;
 };
 
 }  // namespace tdsim::multibody

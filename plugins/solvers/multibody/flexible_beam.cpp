@@ -30,23 +30,7 @@ FlexibleBeam::FlexibleBeam(std::shared_ptr<const BeamModes> modes, const M3<doub
     : modes_(std::move(modes)), a_ref_(a_ref), weight_per_length_(buoyed_weight_per_length) {
   stiffness_ = stiffness_factor * modes_->stiffness();
   damping_ = structural_damping * stiffness_;
-  const int H = modes_->count();
-  sum_m_phi_ = ModeRows::Zero(3, H);
-  mww_ = BeamMatrix::Zero(H, H);
-  sum_j_psi_ = ModeRows::Zero(3, H);
-  sum_j_.setZero();
-  geometric_ = BeamMatrix::Zero(H, H);
   axial_stiffness_ = stiffness_(2, 2);
-  const double mu = modes_->section().mass_per_length;
-  for (const ModeSample& s : modes_->samples()) {
-    // Slopes: ux' = theta_y, uy' = -theta_x.
-    const double ds = s.mass / mu;
-    geometric_ += ds * (s.psi.row(0).transpose() * s.psi.row(0) + s.psi.row(1).transpose() * s.psi.row(1));
-    sum_m_phi_ += s.mass * s.phi;
-    mww_ += s.mass * s.phi.transpose() * s.phi + s.psi.transpose() * s.rotary.asDiagonal() * s.psi;
-    sum_j_psi_ += s.rotary.asDiagonal() * s.psi;
-    sum_j_ += s.rotary;
-  }
 }
 
 M3<double> FlexibleBeam::orientation(const double* q) const {
@@ -66,8 +50,8 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
 
   double m = 0.0;
   Eigen::Vector3d S = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d Jpp = sum_j_.asDiagonal();
-  ModeRows Jpw = sum_j_psi_;
+  Eigen::Matrix3d Jpp = inv().sum_j.asDiagonal();
+  ModeRows Jpw = inv().sum_j_psi;
   BeamVector h = BeamVector::Zero(n);  // in xi
   for (const ModeSample& s : modes_->samples()) {
     const Eigen::Vector3d u = Eigen::Vector3d(0, 0, s.s) + s.phi.lazyProduct(w);
@@ -83,16 +67,16 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
     h.segment(6, H).noalias() += s.phi.transpose().lazyProduct(s.mass * gamma);
   }
   h.segment<3>(0) = A * h.segment<3>(0).eval();
-  const Eigen::Vector3d Om = sum_j_.asDiagonal() * om + Eigen::Vector3d(sum_j_psi_.lazyProduct(wd));
+  const Eigen::Vector3d Om = inv().sum_j.asDiagonal() * om + Eigen::Vector3d(inv().sum_j_psi.lazyProduct(wd));
   h.segment<3>(3) += om.cross(Om);
 
   BeamMatrix Mx = BeamMatrix::Zero(n, n);
   Mx.block<3, 3>(0, 0) = m * Eigen::Matrix3d::Identity();
   Mx.block<3, 3>(0, 3) = -A * skew(S);
-  Mx.block(0, 6, 3, H) = A.lazyProduct(sum_m_phi_);
+  Mx.block(0, 6, 3, H) = A.lazyProduct(inv().sum_m_phi);
   Mx.block<3, 3>(3, 3) = Jpp;
   Mx.block(3, 6, 3, H) = Jpw;
-  Mx.block(6, 6, H, H) = mww_;
+  Mx.block(6, 6, H, H) = inv().mww;
   Mx.block<3, 3>(3, 0) = Mx.block<3, 3>(0, 3).transpose();
   Mx.block(6, 0, H, 3) = Mx.block(0, 6, 3, H).transpose();
   Mx.block(6, 3, H, 3) = Mx.block(3, 6, 3, H).transpose();
@@ -115,7 +99,7 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, const Frame
   Eigen::Map<Eigen::VectorXd> fw(f + 6, H);
   fw -= stiffness_.lazyProduct(w) + damping_.lazyProduct(wd);
   {  // second-order axial strain: U += k_a (w2 g + g^2 / 2)
-    const BeamVector Gw = geometric_.lazyProduct(w);
+    const BeamVector Gw = inv().geometric.lazyProduct(w);
     const double g = 0.5 * ordered_dot(w, Gw), e = w[2] + g;
     fw -= axial_stiffness_ * (e * Gw);
     fw[2] -= axial_stiffness_ * g;
@@ -177,15 +161,15 @@ void FlexibleBeam::add_gravity_stiffness(const double* q, const FrameRotation& f
 
 double FlexibleBeam::strain_energy(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
-  const double g = 0.5 * ordered_dot(w, geometric_ * w);
+  const double g = 0.5 * ordered_dot(w, inv().geometric * w);
   return 0.5 * ordered_dot(w, stiffness_ * w) + axial_stiffness_ * (w[2] * g + 0.5 * g * g);
 }
 
 BeamMatrix FlexibleBeam::elastic_hessian(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
-  const BeamVector Gw = geometric_.lazyProduct(w);
+  const BeamVector Gw = inv().geometric.lazyProduct(w);
   const double g = 0.5 * ordered_dot(w, Gw), e = w[2] + g;
-  BeamMatrix h = stiffness_ + axial_stiffness_ * (e * geometric_ + Gw * Gw.transpose());
+  BeamMatrix h = stiffness_ + axial_stiffness_ * (e * inv().geometric + Gw * Gw.transpose());
   h.col(2) += axial_stiffness_ * Gw;
   h.row(2) += axial_stiffness_ * Gw.transpose();
   return h;
@@ -193,7 +177,7 @@ BeamMatrix FlexibleBeam::elastic_hessian(const double* q) const {
 
 double FlexibleBeam::axial_force(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
-  return axial_stiffness_ * (w[2] + 0.5 * ordered_dot(w, geometric_ * w));
+  return axial_stiffness_ * (w[2] + 0.5 * ordered_dot(w, inv().geometric * w));
 }
 
 V3<double> FlexibleBeam::node2(const double* q) const {

@@ -82,14 +82,10 @@ class FlexibleBeam {
   std::shared_ptr<const BeamModes> modes_;
   M3<double> a_ref_;
   BeamMatrix stiffness_, damping_;
-  BeamMatrix geometric_;          // G, H x H
   double axial_stiffness_ = 0.0;  // k_a
   double weight_per_length_;
-  // Invariants that do not depend on w.
-  ModeRows sum_m_phi_;     // 3 x H
-  BeamMatrix mww_;         // H x H
-  ModeRows sum_j_psi_;     // 3 x H
-  Eigen::Vector3d sum_j_;  // 3
+  // The integrals that do not depend on w: the section's, shared.
+  const ModeInvariants& inv() const { return modes_->invariants(); }
 };
 
 }  // namespace tdsim::multibody

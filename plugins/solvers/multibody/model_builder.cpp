@@ -113,6 +113,9 @@ MultibodyModel build_model(const ModelSource& src, const Operation& op, const Mo
 
   // Beams; one set of modes per distinct section.
   std::map<std::pair<std::size_t, long long>, std::shared_ptr<const BeamModes>> mode_cache;
+  m.beams.reserve(nb);
+  m.offsets.reserve(nb + 1);
+  m.beam_component.reserve(nb);
   m.offsets.push_back(0);
   double torsion_compliance = 0.0, torsion_inertia = 0.0;
   for (int i = 0; i < nb; ++i) {
