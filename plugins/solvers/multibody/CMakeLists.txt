@@ -16,6 +16,7 @@ add_library(tdsim_multibody_model STATIC
   static_start.cpp
   tangent_stiffness.cpp
   symmetric_block_cholesky.cpp
+  bit_load_stiffness.cpp
   stability_analysis.cpp
   stable_equilibrium.cpp
   buckled_shape.cpp

@@ -102,7 +102,7 @@ std::string stability_text(const StabilityLoopOptions& opt, const StabilityLoopR
   else if (st.rest_failed)
     std::snprintf(buf, sizeof buf, "the way to rest after perturbation %d failed", st.perturbations);
   else if (st.last.unstable())
-    std::snprintf(buf, sizeof buf, "unstable after %d perturbations (the mode has no lateral part to perturb)",
+    std::snprintf(buf, sizeof buf, "unstable after %d perturbations (the mode moves no frame of a contact)",
                   st.perturbations);
   else
     std::snprintf(buf, sizeof buf, "stable after %d perturbations", st.perturbations);

@@ -23,7 +23,12 @@ bool perturb_along_mode(const SystemAssembly& sys, const std::vector<double>& mo
     const int o = m.offsets[site.beam];
     const V3<double> t = m.env.well->at(sys.contact_results()[k].md).tangent;
     const V3<double> d{mode[o], mode[o + 1], mode[o + 2]};
-    const double lateral = norm3(sub(d, scale(dot(d, t), t)));
+    // The lateral move of the node, or the arc its frame's rotation sweeps at the contact
+    // radius if that is more: a mode that mostly turns the frames (a twist) moves the
+    // pipe's surface, not its centre, and scaled by its lateral part alone it would be
+    // blown up to many radians (or not perturbed at all).
+    const V3<double> turn{mode[o + 3], mode[o + 4], mode[o + 5]};
+    const double lateral = std::max(norm3(sub(d, scale(dot(d, t), t))), site.span.radius * norm3(turn));
     const double clearance = radial_clearance(sys, static_cast<int>(k));
     if (clearance > 0.0) largest = std::max(largest, lateral / clearance);
   }

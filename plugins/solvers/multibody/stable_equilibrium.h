@@ -37,9 +37,10 @@ struct StabilityLoopReport {
 double radial_clearance(const SystemAssembly& sys, int contact);
 
 // x plus the mode scaled so that the largest lateral (normal to the hole) displacement of
-// a frame origin is `fraction` of the radial clearance at that node, taken as a
-// consistent update (nodes on the wall slide around it). sys: evaluated at x (its contacts
-// say which nodes touch the wall). False if the mode moves no node laterally.
+// a frame origin, or the arc its rotation sweeps at the contact radius where that is
+// more, is `fraction` of the radial clearance at that node, taken as a consistent update
+// (nodes on the wall slide around it). sys: evaluated at x (its contacts say which nodes
+// touch the wall). False if the mode neither moves nor turns any frame of a contact.
 bool perturb_along_mode(const SystemAssembly& sys, const std::vector<double>& mode, double fraction, AlignedVector& x);
 
 // to_rest(x, analysis): from positions x (velocities zero) on to the next equilibrium, x
