@@ -115,6 +115,40 @@ class ParkIntegrator {
   void set_friction_states(const AlignedVector& z) { zs_[0] = z; }
 
  private:
+  // One step's Newton iteration: the accelerations it solves for and what its matrix
+  // policy and globalisation carry from one iteration to the next (park_integrator.cpp).
+  struct Newton;
+
+  // The step's predictor x^, v^ (and z^ of the friction states); returns beta.
+  double predict(double h);
+  // Newton on R(a) = 0 from nw.a: true when converged (nw.a then holds a_{n+1}). Each
+  // iteration, in this order: the trial point and its evaluation, the globalisation's
+  // verdict on it, the correction solved and taken, the convergence test.
+  bool solve_accelerations(Newton& nw);
+  void set_trial_state(double beta, const AlignedVector& a);  // v_, x_ from the predictor and a
+  void evaluate(Newton& nw);                                  // at the trial point, the matrix if nw.refresh
+  void refresh_matrix(Newton& nw);                            // evaluate again, with the matrix
+  bool residual_norm(double& norm) const;                     // false: a non-finite residual
+  bool keep_trial_point(Newton& nw, double norm);             // false: replaced, evaluate again
+  bool solve_correction(Newton& nw);                          // into rhs_; false: the solver failed
+  bool newton_solve(bool factor);                             // rhs_ = -R, solved (with a new factorisation if factor)
+  bool take_correction(Newton& nw, double& dmax);             // into nw.a; false: non-finite
+  bool newton_converged(Newton& nw, double norm, double dmax) const;
+  // The end of a step: the friction states committed (if converged) or dropped, then the
+  // accepted state made the newest of the history.
+  void settle_friction_states(bool converged);
+  void commit(const Newton& nw);
+  // A new step size voids the history of the old one: the method starts again from the
+  // last accepted state (order 1), with its accelerations as Newton's first guess or zero.
+  void restart_history(bool keep_accelerations);
+
+  // run(): the figures of an accepted step, the history, the end tests.
+  void measure_accepted_state(IntegrationReport& rep);
+  void record_history(double t, IntegrationReport& rep, long& record_every) const;
+  bool finished(double t, IntegrationReport& rep);
+  // Steady motion: whether the window ending now is steady (updates the report's spreads).
+  bool steady(double t, IntegrationReport& rep);
+
   SystemAssembly& sys_;
   LinearSolver& solver_;
   IntegratorOptions opt_;
@@ -123,9 +157,7 @@ class ParkIntegrator {
   AlignedVector zs_[3], zhat_;  // friction states: history (as xs_) and predictor
   int order_ = 0;               // number of past states available (1..3)
   int last_iterations_ = 0, last_jacobians_ = 0;
-  AlignedVector cu_dx_, cu_x_;  // the consistent update's step and result
-  // Steady motion: whether the window ending now is steady (updates the report's spreads).
-  bool steady(double t, IntegrationReport& rep);
+  AlignedVector cu_dx_, cu_x_;                 // the consistent update's step and result
   std::vector<std::array<double, 4>> window_;  // t, hook load, surface torque, kinetic energy
 };
 
