@@ -86,7 +86,7 @@ void BM_BlockFactorAndSolve(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   SystemAssembly sys(*s.model, threads);
   sys.evaluate(s.x.data(), s.v.data(), s.a.data(), true, 1.0, kBeta, kBeta * kBeta);
-  BlockTridiagonalSolver solver(sys, threads, make_eigen_sparse_solver());
+  BlockTridiagonalSolver solver(sys.matrix(), threads, make_eigen_sparse_solver());
   solver.analyze(sys.size(), sys.col_ptr().data(), sys.row_index().data());
   AlignedVector rhs(sys.size());
   for (auto _ : state) {

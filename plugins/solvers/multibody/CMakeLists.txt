@@ -4,8 +4,12 @@
 add_library(tdsim_multibody_model STATIC
   beam_modes.cpp
   flexible_beam.cpp
-  connection_element.cpp
+  connection_law.cpp
   model_builder.cpp
+  beam_element.cpp
+  connection_element.cpp
+  contact_element.cpp
+  block_tridiagonal_matrix.cpp
   system_assembly.cpp
   park_integrator.cpp
   static_newton.cpp

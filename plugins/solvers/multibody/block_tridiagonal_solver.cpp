@@ -13,26 +13,25 @@ namespace tdsim::multibody {
 //   T_(nb-1) = D_(nb-1), W_i = T_i^-1 E_6 (its first 6 columns), T_(i-1) = D_(i-1) - U_(i-1) W_i[0:6] Lr_(i-1).
 // Middle: Z = D_m - [Lr_(m-1) X_(m-1)] - U_m W_(m+1)[0:6] Lr_m.
 
-BlockTridiagonalSolver::BlockTridiagonalSolver(const SystemAssembly& system, int threads,
+BlockTridiagonalSolver::BlockTridiagonalSolver(const BlockTridiagonalMatrix& matrix, int threads,
                                                std::unique_ptr<LinearSolver> fallback)
-    : sys_(system), threads_(std::max(1, threads)), fallback_(std::move(fallback)) {
-  const MultibodyModel& m = sys_.model();
-  nb_ = m.beam_count();
+    : matrix_(matrix), threads_(std::max(1, threads)), fallback_(std::move(fallback)) {
+  nb_ = matrix_.block_count();
   middle_ = nb_ / 2;
-  offsets_ = m.offsets;
+  offsets_ = matrix_.offsets();
   sizes_.resize(nb_);
-  for (int i = 0; i < nb_; ++i) sizes_[i] = m.beams[i].size();
+  for (int i = 0; i < nb_; ++i) sizes_[i] = matrix_.block_size(i);
   lu_.resize(nb_);
   coupling_.resize(nb_);
   pivot_.resize(nb_);
   partial_.resize(nb_);
-  work_.assign(m.size(), 0.0);
-  residual_.assign(m.size(), 0.0);
+  work_.assign(matrix_.size(), 0.0);
+  residual_.assign(matrix_.size(), 0.0);
 }
 
 bool BlockTridiagonalSolver::analyze(int n, const int* col_ptr, const int* row_index) {
-  if (n != sys_.size()) {
-    error_ = "block-tridiagonal: the matrix is not the system's";
+  if (n != matrix_.size()) {
+    error_ = "block-tridiagonal: the pattern is not the block matrix's";
     return false;
   }
   for (int s : sizes_)
@@ -50,8 +49,8 @@ bool BlockTridiagonalSolver::analyze(int n, const int* col_ptr, const int* row_i
 void BlockTridiagonalSolver::eliminate_down(int first, int last) {
   for (int i = first; i < last; ++i) {
     lu_[i].compute(pivot_[i]);
-    coupling_[i] = lu_[i].solve(sys_.upper_block(i).leftCols(6));
-    const Eigen::Matrix<double, 6, 6> update = sys_.lower_block(i).topRows(6) * coupling_[i];
+    coupling_[i] = lu_[i].solve(matrix_.upper(i).leftCols(6));
+    const Eigen::Matrix<double, 6, 6> update = matrix_.lower(i).topRows(6) * coupling_[i];
     if (i + 1 < last)
       pivot_[i + 1].topLeftCorner(6, 6) -= update;
     else
@@ -64,7 +63,7 @@ void BlockTridiagonalSolver::eliminate_up(int first, int last) {
     lu_[i].compute(pivot_[i]);
     coupling_[i] = lu_[i].solve(Block::Identity(sizes_[i], sizes_[i]).leftCols(6));
     const Eigen::Matrix<double, 6, 6> w = coupling_[i].topRows(6);
-    const Block update = sys_.upper_block(i - 1).leftCols(6) * (w * sys_.lower_block(i - 1).topRows(6));
+    const Block update = matrix_.upper(i - 1).leftCols(6) * (w * matrix_.lower(i - 1).topRows(6));
     // The middle block is the upper half's too: its part from below waits for the join.
     if (i - 1 > first)
       pivot_[i - 1] -= update;
@@ -76,9 +75,9 @@ void BlockTridiagonalSolver::eliminate_up(int first, int last) {
 double BlockTridiagonalSolver::row_sum_norm(int first, int last) const {
   double norm = 0.0;
   for (int i = first; i < last; ++i) {
-    Vec rows = sys_.diagonal_block(i).cwiseAbs().rowwise().sum();
-    if (i + 1 < nb_) rows += sys_.upper_block(i).cwiseAbs().rowwise().sum();
-    if (i > 0) rows += sys_.lower_block(i - 1).cwiseAbs().rowwise().sum();
+    Vec rows = matrix_.diagonal(i).cwiseAbs().rowwise().sum();
+    if (i + 1 < nb_) rows += matrix_.upper(i).cwiseAbs().rowwise().sum();
+    if (i > 0) rows += matrix_.lower(i - 1).cwiseAbs().rowwise().sum();
     norm = std::max(norm, rows.maxCoeff());
   }
   return norm;
@@ -93,18 +92,18 @@ bool BlockTridiagonalSolver::factor(const double*) {
   {
 #pragma omp section
     {
-      for (int i = 0; i < m; ++i) pivot_[i] = sys_.diagonal_block(i);
+      for (int i = 0; i < m; ++i) pivot_[i] = matrix_.diagonal(i);
       eliminate_down(0, m);
       norm_upper = row_sum_norm(0, m + 1);
     }
 #pragma omp section
     {
-      for (int i = m + 1; i < nb_; ++i) pivot_[i] = sys_.diagonal_block(i);
+      for (int i = m + 1; i < nb_; ++i) pivot_[i] = matrix_.diagonal(i);
       eliminate_up(m, nb_ - 1);
       norm_lower = row_sum_norm(m + 1, nb_);
     }
   }
-  pivot_[m] = sys_.diagonal_block(m);
+  pivot_[m] = matrix_.diagonal(m);
   if (m < nb_ - 1) pivot_[m] -= into_middle_from_below_;
   pivot_[m].topLeftCorner(6, 6) -= into_middle_from_above_;
   lu_[m].compute(pivot_[m]);
@@ -112,7 +111,7 @@ bool BlockTridiagonalSolver::factor(const double*) {
   return true;
 }
 
-void BlockTridiagonalSolver::solve_blocks(double* x) const {
+void BlockTridiagonalSolver::solve_blocks(double* x) {
   const int m = middle_;
   using Map = Eigen::Map<Eigen::VectorXd>;
   Eigen::Matrix<double, 6, 1> from_above = Eigen::Matrix<double, 6, 1>::Zero();
@@ -123,7 +122,7 @@ void BlockTridiagonalSolver::solve_blocks(double* x) const {
 #pragma omp section
     for (int i = 0; i < m; ++i) {
       partial_[i] = lu_[i].solve(Map(x + offsets_[i], sizes_[i]));
-      const Eigen::Matrix<double, 6, 1> c = sys_.lower_block(i).topRows(6) * partial_[i];
+      const Eigen::Matrix<double, 6, 1> c = matrix_.lower(i).topRows(6) * partial_[i];
       if (i + 1 < m)
         Map(x + offsets_[i + 1], 6) -= c;
       else
@@ -132,7 +131,7 @@ void BlockTridiagonalSolver::solve_blocks(double* x) const {
 #pragma omp section
     for (int i = nb_ - 1; i > m; --i) {
       partial_[i] = lu_[i].solve(Map(x + offsets_[i], sizes_[i]));
-      Map(x + offsets_[i - 1], sizes_[i - 1]) -= sys_.upper_block(i - 1).leftCols(6) * partial_[i].head(6);
+      Map(x + offsets_[i - 1], sizes_[i - 1]) -= matrix_.upper(i - 1).leftCols(6) * partial_[i].head(6);
     }
   }
   {
@@ -149,7 +148,7 @@ void BlockTridiagonalSolver::solve_blocks(double* x) const {
 #pragma omp section
     for (int i = m + 1; i < nb_; ++i)
       Map(x + offsets_[i], sizes_[i]) =
-          partial_[i] - coupling_[i] * (sys_.lower_block(i - 1).topRows(6) * Map(x + offsets_[i - 1], sizes_[i - 1]));
+          partial_[i] - coupling_[i] * (matrix_.lower(i - 1).topRows(6) * Map(x + offsets_[i - 1], sizes_[i - 1]));
   }
 }
 
@@ -158,14 +157,14 @@ void BlockTridiagonalSolver::multiply(const double* x, double* y) const {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (int i = 0; i < nb_; ++i) {
     Eigen::Map<Eigen::VectorXd> yi(y + offsets_[i], sizes_[i]);
-    yi.noalias() = sys_.diagonal_block(i) * CMap(x + offsets_[i], sizes_[i]);
-    if (i + 1 < nb_) yi.noalias() += sys_.upper_block(i).leftCols(6) * CMap(x + offsets_[i + 1], 6);
-    if (i > 0) yi.head(6).noalias() += sys_.lower_block(i - 1).topRows(6) * CMap(x + offsets_[i - 1], sizes_[i - 1]);
+    yi.noalias() = matrix_.diagonal(i) * CMap(x + offsets_[i], sizes_[i]);
+    if (i + 1 < nb_) yi.noalias() += matrix_.upper(i).leftCols(6) * CMap(x + offsets_[i + 1], 6);
+    if (i > 0) yi.head(6).noalias() += matrix_.lower(i - 1).topRows(6) * CMap(x + offsets_[i - 1], sizes_[i - 1]);
   }
 }
 
 bool BlockTridiagonalSolver::solve(double* rhs_solution) {
-  const int n = sys_.size();
+  const int n = matrix_.size();
   AlignedVector& b = rhs_;
   b.assign(rhs_solution, rhs_solution + n);
   double b_norm = 0.0;
@@ -196,8 +195,9 @@ bool BlockTridiagonalSolver::solve(double* rhs_solution) {
   }
   ++fallbacks_;
   if (!fallback_factored_) {
-    sys_.fill_compressed_values();
-    if (!fallback_->factor(sys_.values().data())) {
+    fallback_values_.resize(matrix_.nonzeros());
+    matrix_.write_compressed_columns(fallback_values_.data());
+    if (!fallback_->factor(fallback_values_.data())) {
       error_ = "block-tridiagonal: fallback: " + fallback_->last_error();
       return false;
     }

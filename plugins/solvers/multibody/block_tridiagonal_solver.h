@@ -7,12 +7,13 @@
 // and substitute them side by side; the split is the same whatever the number of threads,
 // so the results are too.
 //
-// Blocks are read from the SystemAssembly (the last matrix evaluation); the compressed
-// column values are needed only by the fallback (filled on demand: the evaluations skip
-// them): a solution whose residual is not small
-// after one step of iterative refinement (block elimination pivots only within blocks) is
-// recomputed by the fallback solver (KLU by default) on the same matrix, and reported by
-// fallback_count().
+// It factors the blocks of a BlockTridiagonalMatrix (block_tridiagonal_matrix.h: the
+// assembly's, of its last matrix evaluation) directly; factor() ignores the compressed
+// values it is given as a LinearSolver (the assembly need not write them). A solution
+// whose residual is not small after one step of iterative refinement (block elimination
+// pivots only within blocks) is recomputed by the fallback solver (KLU by default) on the
+// same matrix, whose compressed-column values the solver then writes from the blocks into
+// a buffer of its own; fallback_count() reports how often.
 #pragma once
 
 #include "aligned_vector.h"
@@ -22,14 +23,15 @@
 
 #include <Eigen/Dense>
 
-#include "system_assembly.h"
+#include "block_tridiagonal_matrix.h"
 #include "tdsim/linear_solver.h"
 
 namespace tdsim::multibody {
 
 class BlockTridiagonalSolver : public LinearSolver {
  public:
-  BlockTridiagonalSolver(const SystemAssembly& system, int threads, std::unique_ptr<LinearSolver> fallback);
+  // matrix: read at each factor(); it must outlive the solver.
+  BlockTridiagonalSolver(const BlockTridiagonalMatrix& matrix, int threads, std::unique_ptr<LinearSolver> fallback);
 
   bool analyze(int n, const int* col_ptr, const int* row_index) override;
   bool factor(const double* values) override;
@@ -46,11 +48,11 @@ class BlockTridiagonalSolver : public LinearSolver {
 
   void eliminate_down(int first, int last);  // blocks first..last-1 into last
   void eliminate_up(int first, int last);    // blocks last..first+1 into first
-  void solve_blocks(double* x) const;
+  void solve_blocks(double* x);
   void multiply(const double* x, double* y) const;  // y = A x from the blocks
   double row_sum_norm(int first, int last) const;   // of the block rows first..last-1
 
-  const SystemAssembly& sys_;
+  const BlockTridiagonalMatrix& matrix_;
   int threads_;
   std::unique_ptr<LinearSolver> fallback_;
   bool use_fallback_ = false, fallback_factored_ = false;
@@ -65,10 +67,11 @@ class BlockTridiagonalSolver : public LinearSolver {
   std::vector<Coupling> coupling_;
   std::vector<Block> pivot_;  // the Schur-complemented diagonal blocks
   Eigen::Matrix<double, 6, 6> into_middle_from_above_;
-  Block into_middle_from_below_;      // U_m W_(m+1)[0:6] Lr_m
-  double norm_ = 0.0;                 // infinity norm of the matrix
-  mutable std::vector<Vec> partial_;  // S_i^-1 g_i, T_i^-1 h_i of the solve
-  mutable AlignedVector work_, residual_, rhs_;
+  Block into_middle_from_below_;  // U_m W_(m+1)[0:6] Lr_m
+  double norm_ = 0.0;             // infinity norm of the matrix
+  std::vector<Vec> partial_;      // S_i^-1 g_i, T_i^-1 h_i of the solve
+  AlignedVector work_, residual_, rhs_;
+  AlignedVector fallback_values_;  // compressed columns of the matrix, for the fallback
 };
 
 }  // namespace tdsim::multibody

@@ -1,26 +1,27 @@
 #include "connection_element.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace tdsim::multibody {
 
-ConnectionParameters connection_parameters(const ConnectionBeamProperties& a, const ConnectionBeamProperties& b,
-                                           double length_ratio, double damping_ratio) {
-  ConnectionParameters p;
-  const double lc = length_ratio * std::min(a.length, b.length);
-  const double EA = std::min(a.EA, b.EA), GJ = std::min(a.GJ, b.GJ), EI = std::min(a.EI, b.EI);
-  const double m = std::min(a.mass, b.mass);
-  const double jp = std::min(a.polar_inertia, b.polar_inertia);
-  const double jb = std::min(a.bending_inertia, b.bending_inertia);
-  p.length = lc;
-  p.k_trans = {12.0 * EI / (lc * lc * lc), 12.0 * EI / (lc * lc * lc), EA / lc};
-  p.k_rot = {EI / lc, EI / lc, GJ / lc};
-  for (int i = 0; i < 3; ++i) {
-    p.c_trans[i] = 2.0 * damping_ratio * std::sqrt(p.k_trans[i] * m);
-    p.c_rot[i] = 2.0 * damping_ratio * std::sqrt(p.k_rot[i] * (i == 2 ? jp : jb));
-  }
-  return p;
+ConnectionElement::ConnectionElement(const ConnectionParameters& parameters, int j) : p_(&parameters), a_(j) {}
+
+void ConnectionElement::add_forces(int beam, Eigen::Ref<Eigen::VectorXd> Q) const {
+  if (beam == a_)
+    for (int k = 0; k < 12; ++k) Q[k] += loads_.qa[k];
+  else
+    for (int k = 0; k < 6; ++k) Q[k] += loads_.qb[k];
+}
+
+void ConnectionElement::subtract_diagonal_jacobian(int beam, Eigen::MatrixXd& D) const {
+  if (beam == a_)
+    D.topLeftCorner(12, 12) -= jacobian_.block<12, 12>(0, 0);
+  else
+    D.topLeftCorner(6, 6) -= jacobian_.block<6, 6>(12, 12);
+}
+
+void ConnectionElement::subtract_coupling_jacobian(int beam, Eigen::MatrixXd& upper, Eigen::MatrixXd& lower) const {
+  if (beam != a_) return;
+  upper.topLeftCorner(12, 6) -= jacobian_.block<12, 6>(0, 12);
+  lower.topLeftCorner(6, 12) -= jacobian_.block<6, 12>(12, 0);
 }
 
 }  // namespace tdsim::multibody

@@ -1,103 +1,77 @@
-// The viscous-elastic 6-DOF force element between node 2 of beam a (the upper one) and
-// node 1 (the frame origin) of beam b.
-//
-// Relative displacement d = R2^T (p1 - p2) - d0 and relative rotation
-// phi = vee(R_rel - R_rel^T) / 2, R_rel = R2^T A_b, both in the frame R2 of node 2 of beam
-// a (its frame times the Cayley rotation of its elastic end rotation); d0 is the
-// (sub-millimetre) gap left by laying straight beams along a curved hole, taken as stress
-// free. Force f = K d + C d', moment m = K_r phi + C_r omega_rel (diagonal, in R2: x, y
-// shear / bending, z axial / torsion). The element is written once on a scalar template:
-// with double it gives the generalised forces, with Dual<36> also their exact derivatives
-// with respect to the 18 coordinates and 18 velocities it depends on.
+// The connection between beams j and j + 1 as an element of the system: it evaluates the
+// connection's force law (connection_law.h) on beam j's 12 coordinates (r, angles,
+// w[0..5]: its node 2) and beam j + 1's 6 frame coordinates, and adds its generalised
+// forces to both beams' rows, its Jacobian to their diagonal blocks and to the coupling
+// blocks (j, j + 1), (j + 1, j) (force_element.h).
 #pragma once
 
-#include <array>
+#include <Eigen/Dense>
 
-#include "spatial_math.h"
+#include "connection_law.h"
+#include "force_element.h"
 
 namespace tdsim::multibody {
 
-struct ConnectionParameters {
-  std::array<double, 3> k_trans{}, c_trans{};  // N/m, N*s/m: shear x, shear y, axial
-  std::array<double, 3> k_rot{}, c_rot{};      // N*m/rad, N*m*s/rad: bending x, y, torsion
-  V3<double> d0{};                             // m, stress-free relative displacement
-  double length = 0.0;                         // m, l_c: the piece of beam it stands for
-  // rad/s: the string turning as a whole at this rate (the first way of friction) bends
-  // the connection of a curved string round and round; the dampers then act on the rates
-  // relative to that turning (a bend fixed in space, seen from the frame turning at
-  // omega about z, has the rate omega (v_y, -v_x, 0)), or they would dissipate.
-  double spin_reference = 0.0;
+class ConnectionElement final : public ForceElement {
+ public:
+  // Joins beam j (a, the upper) and beam j + 1 (b).
+  ConnectionElement(const ConnectionParameters& parameters, int j);
+
+  void evaluate(const ElementInput& in) override;
+  void add_forces(int beam, Eigen::Ref<Eigen::VectorXd> Q) const override;
+  void subtract_diagonal_jacobian(int beam, Eigen::MatrixXd& D) const override;
+  void subtract_coupling_jacobian(int beam, Eigen::MatrixXd& upper, Eigen::MatrixXd& lower) const override;
+
+  // Of the last evaluation: the loads, and beta_v dQ/dv + beta_x dQ/dx on (beam a's 12
+  // coordinates, beam b's 6) when the Jacobian was asked for.
+  const ConnectionLoads<double>& loads() const { return loads_; }
+  const Eigen::Matrix<double, 18, 18>& jacobian() const { return jacobian_; }
+
+ private:
+  const ConnectionParameters* p_;
+  int a_;  // beam a = j; beam b = j + 1
+  ConnectionLoads<double> loads_;
+  Eigen::Matrix<double, 18, 18> jacobian_ = Eigen::Matrix<double, 18, 18>::Zero();
 };
 
-// The stiffness rule (README: "Connections"): a piece of length l_c of the weaker beam,
-// critically damped (ratio zeta) against the smaller mass / rotary inertia of the two.
-struct ConnectionBeamProperties {
-  double length, EA, GJ, EI, mass, polar_inertia, bending_inertia;
-};
-ConnectionParameters connection_parameters(const ConnectionBeamProperties& a, const ConnectionBeamProperties& b,
-                                           double length_ratio, double damping_ratio);
-
-template <class T> struct ConnectionLoads {
-  std::array<T, 12> qa{};   // generalised forces on beam a: r, angles, w[0..5]
-  std::array<T, 6> qb{};    // on beam b: r, angles
-  V3<T> force{}, moment{};  // f and m in the connection frame
-};
-
-// xa: beam a (r, angles, w[0..5]) and va its rates; xb, vb: beam b (r, angles); fa, fb
-// the beams' frame rotations at the values of their angles.
-template <class T>
-ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const FrameRotation& fa, double length_a,
-                                    const FrameRotation& fb, const T* xa, const T* va, const T* xb, const T* vb) {
-  const V3<T> ang_a{xa[3], xa[4], xa[5]}, ang_b{xb[3], xb[4], xb[5]};
-  const M3<T> A_a = with_slopes(fa.A, fa.dA, ang_a);
-  const M3<T> A_b = with_slopes(fb.A, fb.dA, ang_b);
-  const V3<T> u2{xa[6], xa[7], xa[8] + length_a};
-  const V3<T> psi2{xa[9], xa[10], xa[11]};
-  const M3<T> R2 = mul(A_a, cayley(psi2));
-  const V3<T> r_a{xa[0], xa[1], xa[2]}, r_b{xb[0], xb[1], xb[2]};
-  const V3<T> p2 = add(r_a, mul(A_a, u2));
-  const V3<T> delta = sub(r_b, p2);
-  const V3<T> d = sub(mul_t(R2, delta), lift<T>(p.d0));
-  // Rates.
-  const M3<T> G_a = with_slopes(fa.G, fa.dG, ang_a), G_b = with_slopes(fb.G, fb.dG, ang_b);
-  const V3<T> om_a = mul(G_a, V3<T>{va[3], va[4], va[5]});
-  const V3<T> om_b = mul(G_b, V3<T>{vb[3], vb[4], vb[5]});
-  const V3<T> p2_rate = add(V3<T>{va[0], va[1], va[2]}, mul(A_a, add(cross(om_a, u2), V3<T>{va[6], va[7], va[8]})));
-  const V3<T> d_rate = mul_t(R2, sub(V3<T>{vb[0], vb[1], vb[2]}, p2_rate));
-  const V3<T> om_rel = mul_t(R2, sub(mul(A_b, om_b), mul(A_a, add(om_a, V3<T>{va[9], va[10], va[11]}))));
-  const V3<T> phi = rotation_vector_small(mul_tn(R2, A_b));
-  ConnectionLoads<T> out;
-  const double w = p.spin_reference;
-  const V3<T> d_turn{w * d[1], -(w * d[0]), T(0.0)}, phi_turn{w * phi[1], -(w * phi[0]), T(0.0)};
-  for (int i = 0; i < 3; ++i) {
-    out.force[i] = p.k_trans[i] * d[i] + p.c_trans[i] * (d_rate[i] - d_turn[i]);
-    out.moment[i] = p.k_rot[i] * phi[i] + p.c_rot[i] * (om_rel[i] - phi_turn[i]);
+// The evaluation is defined here, inline, so that it compiles inside the assembly's loop
+// (see beam_element.h: the fused multiply-adds depend on what is inlined where).
+inline void ConnectionElement::evaluate(const ElementInput& in) {
+  const BeamElement& a = (*in.beams)[a_];
+  const BeamElement& b = (*in.beams)[a_ + 1];
+  const double* x = in.x;
+  const double* v = in.v;
+  const int oa = a.offset(), ob = b.offset();
+  const double length_a = a.beam().length();
+  if (!in.jacobian) {
+    loads_ = connection_loads<double>(*p_, a.frame(), length_a, b.frame(), x + oa, v + oa, x + ob, v + ob);
+    return;
   }
-  const V3<T> f_glob = mul(R2, out.force), m_glob = mul(R2, out.moment);
-  // On b: -f, -m at p1. On a: +f at p2 and the moment that balances the pair.
-  const V3<T> fa_body = mul_t(A_a, f_glob);
-  const V3<T> ma_body = mul_t(A_a, add(m_glob, cross(delta, f_glob)));
-  const V3<T> qpi_a = add(cross(u2, fa_body), ma_body);
-  const V3<T> qth_a = mul_t(G_a, qpi_a);
-  const V3<T> qth_b = mul_t(G_b, mul_t(A_b, scale(-1.0, m_glob)));
-  for (int i = 0; i < 3; ++i) {
-    out.qa[i] = f_glob[i];
-    out.qa[3 + i] = qth_a[i];
-    out.qa[6 + i] = fa_body[i];
-    out.qa[9 + i] = ma_body[i];
-    out.qb[i] = -f_glob[i];
-    out.qb[3 + i] = qth_b[i];
+  // The element sees r_a and r_b only as r_b - r_a (and their rates likewise), so the
+  // derivatives by beam a's origin are minus those by beam b's: 15 seeds, not 18.
+  // Slots: beam a's coordinates 3..11 at 0..8, beam b's 0..5 at 9..14; slot 15 stays
+  // zero: 16 derivatives fill four AVX2 registers, and the element evaluates 15 % faster
+  // than with 15 (erd-10km, bench_multibody_kernels: 15.5 / 14.3 ms against 12.5 ms).
+  using D = Dual<16>;
+  D xa[12], va[12], xb[6], vb[6];
+  for (int k = 0; k < 3; ++k) {
+    xa[k] = D(x[oa + k]);
+    va[k] = D(v[oa + k]);
   }
-  return out;
-}
-
-// The same from the beams' reference frames (the rotations computed here).
-template <class T>
-ConnectionLoads<T> connection_loads(const ConnectionParameters& p, const M3<double>& a_ref_a, double length_a,
-                                    const M3<double>& a_ref_b, const T* xa, const T* va, const T* xb, const T* vb) {
-  const FrameRotation fa = frame_rotation(a_ref_a, {value_of(xa[3]), value_of(xa[4]), value_of(xa[5])});
-  const FrameRotation fb = frame_rotation(a_ref_b, {value_of(xb[3]), value_of(xb[4]), value_of(xb[5])});
-  return connection_loads(p, fa, length_a, fb, xa, va, xb, vb);
+  seed(xa + 3, va + 3, x + oa + 3, v + oa + 3, 9, 0, in.beta_x, in.beta_v);
+  seed(xb, vb, x + ob, v + ob, 6, 9, in.beta_x, in.beta_v);
+  const ConnectionLoads<D> L = connection_loads<D>(*p_, a.frame(), length_a, b.frame(), xa, va, xb, vb);
+  Eigen::Matrix<double, 18, 18>& J = jacobian_;
+  for (int i = 0; i < 18; ++i) {
+    const D& q = i < 12 ? L.qa[i] : L.qb[i - 12];
+    (i < 12 ? loads_.qa[i] : loads_.qb[i - 12]) = q.v;
+    for (int k = 0; k < 3; ++k) J(i, k) = -q.d[9 + k];
+    for (int k = 0; k < 15; ++k) J(i, 3 + k) = q.d[k];
+  }
+  for (int i = 0; i < 3; ++i) {
+    loads_.force[i] = L.force[i].v;
+    loads_.moment[i] = L.moment[i].v;
+  }
 }
 
 }  // namespace tdsim::multibody

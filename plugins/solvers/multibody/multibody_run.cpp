@@ -318,7 +318,7 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
       fallback = plugin_solver("eigen-lu");
     }  // no klu in a build without SuiteSparse
     if (!fallback) fallback = make_eigen_sparse_solver();
-    solver = std::make_unique<BlockTridiagonalSolver>(sys, ctx.threads, std::move(fallback));
+    solver = std::make_unique<BlockTridiagonalSolver>(sys.matrix(), ctx.threads, std::move(fallback));
     sys.set_compressed_values(false);  // the solver reads the blocks
   } else {
     try {

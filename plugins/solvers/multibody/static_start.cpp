@@ -1,7 +1,7 @@
 #include "static_start.h"
 #include "aligned_vector.h"
 
-#include "connection_element.h"
+#include "connection_law.h"
 
 #include "static_chain_solver.h"
 

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "connection_element.h"
+#include "connection_law.h"
 #include "flexible_beam.h"
 #include "wellbore_contact.h"
 #include "tdsim/case.h"

@@ -43,7 +43,7 @@ void perturb(const MultibodyModel& m, AlignedVector& x, AlignedVector& v) {
 }
 
 AlignedVector solve_with(const SystemAssembly& sys, int threads, const AlignedVector& b, long& fallbacks) {
-  BlockTridiagonalSolver solver(sys, threads, nullptr);
+  BlockTridiagonalSolver solver(sys.matrix(), threads, nullptr);
   EXPECT_TRUE(solver.analyze(sys.size(), sys.col_ptr().data(), sys.row_index().data())) << solver.last_error();
   EXPECT_TRUE(solver.factor(sys.values().data()));
   AlignedVector x = b;
@@ -85,22 +85,35 @@ TEST(MultibodyBlockSolver, IntegratorMatrixMatchesDenseLu) { check_matrix(0, 1.0
 TEST(MultibodyBlockSolver, IntegratorMatrixWithNormalModesMatchesDenseLu) { check_matrix(4, 1.0, 2e-3, 4e-6); }
 TEST(MultibodyBlockSolver, StaticMatrixMatchesDenseLu) { check_matrix(0, 1.0, 0.0, 1.0); }
 
-// With the block solver the evaluations leave the compressed values alone; its fallback
-// fills them on demand, and they must be those an evaluation would have written.
-TEST(MultibodyBlockSolver, CompressedValuesFilledOnDemandAreTheEvaluations) {
+// With the block solver the evaluations leave the compressed values alone (the assembly
+// keeps none); written from the blocks when a compressed-column solver needs them, they
+// must be those an evaluation writes for one (on another thread count, too), and a
+// diagonal shift must reach both alike.
+TEST(MultibodyBlockSolver, CompressedValuesWrittenFromTheBlocksAreTheEvaluations) {
   Plugins plugins;
   ModelOptions opt;
   auto t = testing::make_model(kCurvedCase, opt, plugins);
   const MultibodyModel& m = t->model;
   AlignedVector x = m.initial_state, v(m.size(), 0.0), a(m.size(), 0.0);
   perturb(m, x, v);
-  SystemAssembly every(m, 1), on_demand(m, 2);
-  on_demand.set_compressed_values(false);
+  SystemAssembly every(m, 1), blocks_only(m, 2);
+  blocks_only.set_compressed_values(false);
   every.evaluate(x.data(), v.data(), a.data(), true, 1.0, 2e-3, 4e-6);
-  on_demand.evaluate(x.data(), v.data(), a.data(), true, 1.0, 2e-3, 4e-6);
-  EXPECT_NE(on_demand.values(), every.values());  // not written by the evaluation
-  on_demand.fill_compressed_values();
-  EXPECT_EQ(on_demand.values(), every.values());
+  blocks_only.evaluate(x.data(), v.data(), a.data(), true, 1.0, 2e-3, 4e-6);
+  EXPECT_TRUE(blocks_only.values().empty());
+  const BlockTridiagonalMatrix& matrix = blocks_only.matrix();
+  ASSERT_EQ(static_cast<std::size_t>(matrix.nonzeros()), every.values().size());
+  AlignedVector written(matrix.nonzeros(), -1.0);
+  matrix.write_compressed_columns(written.data());
+  EXPECT_EQ(written, every.values());
+  std::vector<double> shift(m.size());
+  for (int k = 0; k < m.size(); ++k) shift[k] = 1.0 + 0.01 * k;
+  every.add_to_diagonal(shift);
+  blocks_only.add_to_diagonal(shift);
+  matrix.write_compressed_columns(written.data());
+  EXPECT_EQ(written, every.values());
+  EXPECT_EQ(testing::dense_matrix(every)(7, 7), every.diagonal_block(0)(7, 7));
+  EXPECT_NE(every.diagonal_block(0)(7, 7), 0.0);
 }
 
 }  // namespace
