@@ -68,9 +68,12 @@ class BeamElement {
   Eigen::VectorXd own_;
 };
 
-// The evaluation is defined here, inline, so that it compiles inside the assembly's loop
-// as it did when that loop held it: the compiler fuses multiply-adds (FMA) depending on
-// what it inlines where, and the results of the engine must not move by a bit.
+// The evaluation is defined here and always inlined, so that it compiles inside the
+// assembly's loop as it did when that loop held it: the compiler fuses multiply-adds
+// (FMA) and vectorises depending on the code around them, so the same expressions
+// compiled in a function of their own rounded a few frames' derivatives differently
+// (erd-10km: 2 of 2189 beams, by an ulp), and the results of the engine must not move by
+// a bit.
 namespace beam_element_detail {
 
 // S with S w = the rate of the node-2 coordinates (w[0..5]) of a shape fixed in space
@@ -86,7 +89,7 @@ inline bool has_reference(const BeamEvaluation& e) { return e.damping_reference 
 
 }  // namespace beam_element_detail
 
-inline void BeamElement::evaluate(const BeamEvaluation& e) {
+[[gnu::always_inline]] inline void BeamElement::evaluate(const BeamEvaluation& e) {
   const FlexibleBeam& b = *beam_;
   const double* x = e.x + offset_;
   const double* v = e.v + offset_;
@@ -114,7 +117,8 @@ inline void BeamElement::evaluate(const BeamEvaluation& e) {
   }
 }
 
-inline void BeamElement::residual(const double* a, const double* Q, bool at_rest, double* R) const {
+[[gnu::always_inline]] inline void BeamElement::residual(const double* a, const double* Q, bool at_rest,
+                                                         double* R) const {
   const int ni = size();
   const Eigen::Map<const Eigen::VectorXd> q(Q, ni);
   Eigen::Map<Eigen::VectorXd> r(R, ni);
@@ -131,8 +135,8 @@ inline void BeamElement::residual(const double* a, const double* Q, bool at_rest
   r = ma + inertia_.forces - q;
 }
 
-inline void BeamElement::matrix(const BeamEvaluation& e, double alpha_m, double beta_v, double beta_x,
-                                Eigen::MatrixXd& D) const {
+[[gnu::always_inline]] inline void BeamElement::matrix(const BeamEvaluation& e, double alpha_m, double beta_v,
+                                                       double beta_x, Eigen::MatrixXd& D) const {
   const FlexibleBeam& b = *beam_;
   const int H = b.mode_count();
   const double* x = e.x + offset_;
@@ -166,7 +170,7 @@ inline void BeamElement::add_external_damping(const BeamEvaluation& e, const dou
   out.head<6>().noalias() += c * (inertia_.mass.topLeftCorner<6, 6>() * rel);
 }
 
-inline void BeamElement::add_kinetic_energy(const double* v, double& e) const {
+[[gnu::always_inline]] inline void BeamElement::add_kinetic_energy(const double* v, double& e) const {
   // Summed in a fixed order by hand: Eigen's vectorised dot product of a Map peels the
   // elements before the first 32-byte boundary of its data, so its rounding depends on
   // where the heap put the velocities (a run's rest test then passed a step earlier or

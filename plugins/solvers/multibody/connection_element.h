@@ -36,7 +36,7 @@ class ConnectionElement final : public ForceElement {
 
 // The evaluation is defined here, inline, so that it compiles inside the assembly's loop
 // (see beam_element.h: the fused multiply-adds depend on what is inlined where).
-inline void ConnectionElement::evaluate(const ElementInput& in) {
+[[gnu::always_inline]] inline void ConnectionElement::evaluate(const ElementInput& in) {
   const BeamElement& a = (*in.beams)[a_];
   const BeamElement& b = (*in.beams)[a_ + 1];
   const double* x = in.x;

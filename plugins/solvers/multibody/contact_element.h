@@ -118,7 +118,7 @@ void ContactElement::evaluate_double(const ElementInput& in, const ContactStateS
   friction_moment = c.moment;
 }
 
-inline void ContactElement::evaluate(const ElementInput& in) {
+[[gnu::always_inline]] inline void ContactElement::evaluate(const ElementInput& in) {
   ContactSettings& s = *settings_;
   ContactStateStep step;
   const ContactStateStep* states = nullptr;
