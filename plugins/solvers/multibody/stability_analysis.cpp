@@ -6,7 +6,6 @@
 
 #include <Spectra/SymEigsShiftSolver.h>
 
-#include "bit_load_stiffness.h"
 #include "symmetric_block_cholesky.h"
 #include "tangent_stiffness.h"
 
@@ -45,10 +44,6 @@ StabilityAnalysis analyse_stability(SystemAssembly& sys, const AlignedVector& x,
   }
   out.negative_threshold = opt.negative_tolerance * big;
   SymmetricBlockCholesky llt(sys.model());
-  // The assembled matrix lacks the stiffness of the dead loads at the bit (their lever
-  // arm turns with the last beam): bit_load_stiffness.h says why it decides the verdict.
-  const MultibodyModel& m = sys.model();
-  llt.set_block_addition(m.beam_count() - 1, bit_load_stiffness(m, x.data() + m.offsets[m.beam_count() - 1]));
   auto positive_definite_above = [&](double sigma) {
     ++out.factorizations;
     return llt.factor(sys, scale, big, sigma);

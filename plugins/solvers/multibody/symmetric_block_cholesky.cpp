@@ -23,7 +23,6 @@ bool SymmetricBlockCholesky::factor(const SystemAssembly& sys, const std::vector
     Block p(ni, ni);
     for (int c = 0; c < ni; ++c)
       for (int r = 0; r < ni; ++r) p(r, c) = 0.5 * (D(r, c) + D(c, r));
-    if (i == added_beam_) p.topLeftCorner(added_.rows(), added_.cols()) += 0.5 * (added_ + added_.transpose());
     for (int c = 0; c < ni; ++c)
       for (int r = 0; r < ni; ++r) p(r, c) /= scale[o + r] * scale[o + c];
     if (i == 0) {  // held frame: no couplings, held_diagonal on the diagonal
@@ -50,11 +49,6 @@ bool SymmetricBlockCholesky::factor(const SystemAssembly& sys, const std::vector
     from_above = bt.transpose() * solved_[i];
   }
   return true;
-}
-
-void SymmetricBlockCholesky::set_block_addition(int beam, Eigen::MatrixXd k) {
-  added_beam_ = beam;
-  added_ = std::move(k);
 }
 
 void SymmetricBlockCholesky::solve(const double* in, double* out) const {

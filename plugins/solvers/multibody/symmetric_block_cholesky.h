@@ -25,10 +25,6 @@ class SymmetricBlockCholesky {
   // Factors A (above) from the last matrix evaluation of sys; false if A is not positive
   // definite (or not finite).
   bool factor(const SystemAssembly& sys, const std::vector<double>& scale, double held_diagonal, double sigma);
-  // A stiffness the assembly's matrix does not carry, added to beam's diagonal block
-  // (its top-left corner, in the model's coordinates) by every factorisation from now on
-  // (the dead loads at the bit: bit_load_stiffness.h).
-  void set_block_addition(int beam, Eigen::MatrixXd k);
   // out = A^-1 in (in and out of the model's size; may alias).
   void solve(const double* in, double* out) const;
   int size() const { return n_; }
@@ -42,8 +38,6 @@ class SymmetricBlockCholesky {
   std::vector<Coupling> couplings_;        // B_i^T (n_i x 6)
   std::vector<Coupling> solved_;           // P_i^-1 B_i^T
   mutable std::vector<double> work_;
-  int added_beam_ = -1;
-  Eigen::MatrixXd added_;
 };
 
 }  // namespace tdsim::multibody

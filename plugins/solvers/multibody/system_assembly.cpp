@@ -1,5 +1,7 @@
 #include "system_assembly.h"
 
+#include "bit_load_stiffness.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -104,6 +106,11 @@ void SystemAssembly::assemble(const double* a, bool matrix, double alpha_m, doub
     if (!matrix) continue;
     Eigen::MatrixXd& D = matrix_.diagonal(i);
     beam.matrix(beam_eval_, alpha_m, beta_v, beta_x, D);
+    // The dead loads at the bit are fixed in space, but their lever arm turns with the last
+    // beam: their stiffness (bit_load_stiffness.h) belongs in the matrix as much as the
+    // beams' own (without it Newton's steps are off by it under a large WOB, and the
+    // stability analysis saw a twist of the whole string as unstable).
+    if (i == nb - 1 && beta_x != 0.0) D.topLeftCorner(12, 12) += beta_x * bit_load_stiffness(model_, beam_eval_.x + o);
     for (const ForceElement* e : touching_[i]) e->subtract_diagonal_jacobian(i, D);
     if (i + 1 < nb) {
       matrix_.upper(i).setZero();
