@@ -141,26 +141,66 @@ std::string integrated_states_note(const SystemAssembly& sys, Algorithm algorith
   return buf;
 }
 
-// Three-step's way to the equilibrium by static-newton's solve (Equilibrium::Newton): x
-// moves there if the solve converges and stays at the static chain's start if not (the
-// integration then takes the whole way, as the paper's algorithm does). With friction
-// from the beams' own motion (the first way) there is no static equilibrium to solve for.
-// Returns what the run's message says of it.
-std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemAssembly& sys, LinearSolver& solver,
-                                  AlignedVector& x) {
-  if (first_way) return "; equilibrium: by integration (friction from the motion)";
-  AlignedVector solved = x;
+// static-newton's way to a stable rest: the plain solve, then (where the string buckles
+// the solve may stall short of the unstable straight equilibrium) the stability loop on
+// from there, each perturbed state brought to rest by the descent solve.
+struct StaticRest {
+  StaticNewtonReport last;  // of the last solve (converged, residual, message)
+  int iterations = 0;       // of all solves
+  std::vector<std::vector<double>> history;
+  StabilityLoopReport stability;
+};
+
+StaticRest solve_to_stable_rest(const RunOptions& opt, SystemAssembly& sys, LinearSolver& solver, AlignedVector& x) {
+  StaticRest out;
   StaticNewtonOptions so;
   so.residual_tolerance = opt.integrator.residual_tol;
-  const StaticNewtonReport sr = solve_static(sys, solver, solved, so);
-  char buf[200];
-  if (sr.converged) {
+  out.last = solve_static(sys, solver, x, so);
+  out.iterations = out.last.iterations;
+  out.history = out.last.history;
+  if (!std::isfinite(out.last.residual)) return out;
+  out.stability = settle_to_stable(
+      sys, x, opt.stability,
+      [&](AlignedVector& xx, const StabilityAnalysis& before) {
+        StaticDescentOptions descent;
+        descent.residual_tolerance = so.residual_tolerance;
+        const double lowest = before.eigenvalues.front();
+        descent.initial_shift = lowest < 0.0 ? -2.0 * lowest : std::max(lowest, 1e-3);
+        out.last = solve_static_descent(sys, solver, xx, descent);
+        for (auto row : out.last.history) {
+          row[0] += out.iterations;
+          out.history.push_back(row);
+        }
+        out.iterations += out.last.iterations;
+        return out.last.converged;
+      },
+      out.last.converged);
+  return out;
+}
+
+// Three-step's way to the equilibrium by static-newton's (Equilibrium::Newton): x moves
+// to the stable rest it finds if it converges, and stays at the static chain's start if
+// not (the integration then takes the whole way, as the paper's algorithm does). With
+// friction from the beams' own motion (the first way) there is no static equilibrium to
+// solve for. Returns what the run's message says of it; perturbations: how many the way
+// took along unstable modes (the integration's stability loop adds its own).
+std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemAssembly& sys, LinearSolver& solver,
+                                  AlignedVector& x, int& perturbations) {
+  perturbations = 0;
+  if (first_way) return "; equilibrium: by integration (friction from the motion)";
+  AlignedVector solved = x;
+  const StaticRest rest = solve_to_stable_rest(opt, sys, solver, solved);
+  char buf[240];
+  if (rest.last.converged) {
     x = std::move(solved);
-    std::snprintf(buf, sizeof buf, "; equilibrium: Newton, %d iterations, then the integration to rest", sr.iterations);
+    perturbations = rest.stability.perturbations;
+    std::snprintf(buf, sizeof buf, "; equilibrium: Newton, %d iterations%s, then the integration to rest",
+                  rest.iterations,
+                  perturbations > 0 ? (" and " + std::to_string(perturbations) + " perturbations").c_str() : "");
   } else {
     std::snprintf(buf, sizeof buf,
                   "; equilibrium: by integration (Newton did not converge in %d iterations, residual %.3g N)",
-                  sr.iterations, sr.residual);
+                  rest.iterations, rest.last.residual);
   }
   return buf;
 }
@@ -168,31 +208,11 @@ std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemA
 EngineResult run_static_newton(const Operation& op, const RunOptions& opt, SystemAssembly& sys, LinearSolver& solver,
                                AlignedVector& x, const std::string& note) {
   const int n = sys.size();
-  StaticNewtonOptions so;
-  so.residual_tolerance = opt.integrator.residual_tol;
-  StaticNewtonReport sr = solve_static(sys, solver, x, so);
-  int iterations = sr.iterations;
-  std::vector<std::vector<double>> history = sr.history;
-  StabilityLoopReport st;
-  // Where the string buckles the plain solve may stall short of the (unstable) straight
-  // equilibrium: the stability loop then goes on from there (perturbed if unstable).
-  if (std::isfinite(sr.residual))
-    st = settle_to_stable(
-        sys, x, opt.stability,
-        [&](AlignedVector& xx, const StabilityAnalysis& before) {
-          StaticDescentOptions descent;
-          descent.residual_tolerance = so.residual_tolerance;
-          const double lowest = before.eigenvalues.front();
-          descent.initial_shift = lowest < 0.0 ? -2.0 * lowest : std::max(lowest, 1e-3);
-          sr = solve_static_descent(sys, solver, xx, descent);
-          for (auto row : sr.history) {
-            row[0] += iterations;
-            history.push_back(row);
-          }
-          iterations += sr.iterations;
-          return sr.converged;
-        },
-        sr.converged);
+  StaticRest rest = solve_to_stable_rest(opt, sys, solver, x);
+  const StaticNewtonReport& sr = rest.last;
+  const int iterations = rest.iterations;
+  std::vector<std::vector<double>>& history = rest.history;
+  const StabilityLoopReport& st = rest.stability;
   const AlignedVector zero(n, 0.0);
   EngineResult res;
   const bool finite = std::all_of(x.begin(), x.end(), [](double q) { return std::isfinite(q); });
@@ -215,8 +235,11 @@ EngineResult run_static_newton(const Operation& op, const RunOptions& opt, Syste
   return res;
 }
 
+// earlier_perturbations: those of the way to the start x (three-step by Newton), counted in
+// the report with the integration's own.
 EngineResult run_integration(const Operation& op, const EngineContext& ctx, const RunOptions& opt, SystemAssembly& sys,
-                             LinearSolver& solver, AlignedVector& x, const std::string& note) {
+                             LinearSolver& solver, AlignedVector& x, const std::string& note,
+                             int earlier_perturbations) {
   const MultibodyModel& model = sys.model();
   const bool first_way = opt.model.friction_velocity == FrictionVelocity::Motion;
   AlignedVector v(model.size(), 0.0);
@@ -273,6 +296,7 @@ EngineResult run_integration(const Operation& op, const EngineContext& ctx, cons
   char buf[300];
   std::snprintf(buf, sizeof buf, "%s: %ld steps (%ld rejected), %ld Newton iterations (%ld matrices), %.4g s simulated",
                 algorithm_name(opt.algorithm), rep.steps, rep.rejected, rep.newton_iterations, rep.jacobians, rep.time);
+  st.perturbations += earlier_perturbations;
   std::string text = buf + stability_text(stability, st, res) + note + integrated_states_note(sys, opt.algorithm);
   if (first_way) {
     char more[200];
@@ -365,9 +389,10 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     note = start_from_static_chain(c, op, src, model, opt.model.beams_per_joint, *ctx.friction, ctx.contact, x);
   if (opt.imperfection_amplitude > 0.0) apply_imperfection(model, opt.imperfection_amplitude, opt.imperfection_seed, x);
   if (opt.algorithm == Algorithm::StaticNewton) return run_static_newton(op, opt, sys, *solver, x, note);
+  int perturbations = 0;
   if (opt.algorithm == Algorithm::ThreeStep && opt.equilibrium == Equilibrium::Newton)
-    note += newton_to_equilibrium(opt, first_way, sys, *solver, x);
-  return run_integration(op, ctx, opt, sys, *solver, x, note);
+    note += newton_to_equilibrium(opt, first_way, sys, *solver, x, perturbations);
+  return run_integration(op, ctx, opt, sys, *solver, x, note, perturbations);
 }
 
 }  // namespace tdsim::multibody
