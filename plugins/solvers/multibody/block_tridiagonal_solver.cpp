@@ -39,10 +39,11 @@ bool BlockTridiagonalSolver::analyze(int n, const int* col_ptr, const int* row_i
       error_ = "block-tridiagonal: a beam block is larger than 24 coordinates";
       return false;
     }
-  if (fallback_ && !fallback_->analyze(n, col_ptr, row_index)) {
-    error_ = "block-tridiagonal: fallback: " + fallback_->last_error();
-    return false;
-  }
+  // The fallback analyses the pattern when it is first needed: most runs never need it,
+  // and KLU's analysis of erd-10km's pattern was 5 % of a static-newton operation.
+  fallback_col_ptr_.assign(col_ptr, col_ptr + n + 1);
+  fallback_row_index_.assign(row_index, row_index + col_ptr[n]);
+  fallback_analyzed_ = false;
   return true;
 }
 
@@ -194,6 +195,14 @@ bool BlockTridiagonalSolver::solve(double* rhs_solution) {
     return false;
   }
   ++fallbacks_;
+  if (!fallback_analyzed_) {
+    const int size = static_cast<int>(fallback_col_ptr_.size()) - 1;
+    if (!fallback_->analyze(size, fallback_col_ptr_.data(), fallback_row_index_.data())) {
+      error_ = "block-tridiagonal: fallback: " + fallback_->last_error();
+      return false;
+    }
+    fallback_analyzed_ = true;
+  }
   if (!fallback_factored_) {
     fallback_values_.resize(matrix_.nonzeros());
     matrix_.write_compressed_columns(fallback_values_.data());

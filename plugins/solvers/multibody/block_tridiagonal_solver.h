@@ -55,7 +55,8 @@ class BlockTridiagonalSolver : public LinearSolver {
   const BlockTridiagonalMatrix& matrix_;
   int threads_;
   std::unique_ptr<LinearSolver> fallback_;
-  bool use_fallback_ = false, fallback_factored_ = false;
+  bool fallback_analyzed_ = false, fallback_factored_ = false;
+  std::vector<int> fallback_col_ptr_, fallback_row_index_;  // the pattern, for the fallback's analysis
   long fallbacks_ = 0;
   std::string error_;
   int nb_ = 0, middle_ = 0;
