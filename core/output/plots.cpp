@@ -80,7 +80,9 @@ std::vector<fs::path> write_plots(const fs::path& dir, const std::vector<RunReco
   gp << "set terminal pngcairo noenhanced size 1100,700 font 'Sans,11'\n";
   for (const auto& r : records) {
     for (const auto& s : r.result.series) {
-      if (s.columns.size() < 2 || s.rows.empty()) continue;
+      // One row is no history to draw (three-step's integration confirming rest in a
+      // single step): gnuplot would only warn of an empty range.
+      if (s.columns.size() < 2 || s.rows.size() < 2) continue;
       const fs::path png = dir / (operation_slug(r.operation) + "." + r.engine + "." + s.name + ".png");
       // An energy falls over decades: a log axis, where there is something positive to
       // draw on one (a static solve's history has no kinetic energy at all).
