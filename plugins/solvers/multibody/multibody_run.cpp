@@ -182,18 +182,19 @@ StaticRest solve_to_stable_rest(const RunOptions& opt, SystemAssembly& sys, Line
 // to the stable rest it finds if it converges, and stays at the static chain's start if
 // not (the integration then takes the whole way, as the paper's algorithm does). With
 // friction from the beams' own motion (the first way) there is no static equilibrium to
-// solve for. Returns what the run's message says of it; perturbations: how many the way
-// took along unstable modes (the integration's stability loop adds its own).
+// solve for. Returns what the run's message says of it; stability: the way's stability
+// loop, left empty (no analysis, no perturbations) where x stays at the start.
 std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemAssembly& sys, LinearSolver& solver,
-                                  AlignedVector& x, int& perturbations) {
-  perturbations = 0;
+                                  AlignedVector& x, StabilityLoopReport& stability) {
+  stability = {};
   if (first_way) return "; equilibrium: by integration (friction from the motion)";
   AlignedVector solved = x;
   const StaticRest rest = solve_to_stable_rest(opt, sys, solver, solved);
   char buf[240];
   if (rest.last.converged) {
     x = std::move(solved);
-    perturbations = rest.stability.perturbations;
+    stability = rest.stability;
+    const int perturbations = stability.perturbations;
     std::snprintf(buf, sizeof buf, "; equilibrium: Newton, %d iterations%s, then the integration to rest",
                   rest.iterations,
                   perturbations > 0 ? (" and " + std::to_string(perturbations) + " perturbations").c_str() : "");
@@ -235,11 +236,11 @@ EngineResult run_static_newton(const Operation& op, const RunOptions& opt, Syste
   return res;
 }
 
-// earlier_perturbations: those of the way to the start x (three-step by Newton), counted in
-// the report with the integration's own.
+// start_stability: the stability loop of the way to the start x (three-step by Newton), or
+// null; its perturbations are counted with the integration's own.
 EngineResult run_integration(const Operation& op, const EngineContext& ctx, const RunOptions& opt, SystemAssembly& sys,
                              LinearSolver& solver, AlignedVector& x, const std::string& note,
-                             int earlier_perturbations) {
+                             const StabilityLoopReport* start_stability) {
   const MultibodyModel& model = sys.model();
   const bool first_way = opt.model.friction_velocity == FrictionVelocity::Motion;
   AlignedVector v(model.size(), 0.0);
@@ -263,7 +264,13 @@ EngineResult run_integration(const Operation& op, const EngineContext& ctx, cons
   StabilityLoopOptions stability = opt.stability;
   stability.enabled = stability.enabled && !first_way;
   StabilityLoopReport st;
-  if (rep.converged)
+  // A start the way to it found stable, confirmed at rest by one step of the integration:
+  // the analysis would be repeated on the same state (0.25-0.5 s of an erd-10km operation).
+  const bool start_checked = start_stability && start_stability->last.computed && !start_stability->last.unstable() &&
+                             rep.converged && rep.steps == 1;
+  if (start_checked)
+    st = *start_stability;
+  else if (rep.converged)
     st = settle_to_stable(sys, x, stability, [&](AlignedVector& xx, const StabilityAnalysis&) {
       // On to rest from the perturbed state, the history continuing in time.
       AlignedVector vv(model.size(), 0.0);
@@ -296,7 +303,7 @@ EngineResult run_integration(const Operation& op, const EngineContext& ctx, cons
   char buf[300];
   std::snprintf(buf, sizeof buf, "%s: %ld steps (%ld rejected), %ld Newton iterations (%ld matrices), %.4g s simulated",
                 algorithm_name(opt.algorithm), rep.steps, rep.rejected, rep.newton_iterations, rep.jacobians, rep.time);
-  st.perturbations += earlier_perturbations;
+  if (start_stability && !start_checked) st.perturbations += start_stability->perturbations;
   std::string text = buf + stability_text(stability, st, res) + note + integrated_states_note(sys, opt.algorithm);
   if (first_way) {
     char more[200];
@@ -389,10 +396,12 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
     note = start_from_static_chain(c, op, src, model, opt.model.beams_per_joint, *ctx.friction, ctx.contact, x);
   if (opt.imperfection_amplitude > 0.0) apply_imperfection(model, opt.imperfection_amplitude, opt.imperfection_seed, x);
   if (opt.algorithm == Algorithm::StaticNewton) return run_static_newton(op, opt, sys, *solver, x, note);
-  int perturbations = 0;
-  if (opt.algorithm == Algorithm::ThreeStep && opt.equilibrium == Equilibrium::Newton)
-    note += newton_to_equilibrium(opt, first_way, sys, *solver, x, perturbations);
-  return run_integration(op, ctx, opt, sys, *solver, x, note, perturbations);
+  if (opt.algorithm == Algorithm::ThreeStep && opt.equilibrium == Equilibrium::Newton) {
+    StabilityLoopReport stability;
+    note += newton_to_equilibrium(opt, first_way, sys, *solver, x, stability);
+    return run_integration(op, ctx, opt, sys, *solver, x, note, &stability);
+  }
+  return run_integration(op, ctx, opt, sys, *solver, x, note, nullptr);
 }
 
 }  // namespace tdsim::multibody
