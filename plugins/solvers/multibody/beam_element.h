@@ -18,9 +18,12 @@ namespace tdsim::multibody {
 struct BeamEvaluation {
   const double* x = nullptr;  // positions, all coordinates
   const double* v = nullptr;  // velocities
-  // Static (v = a = 0, no mass or damping term in the matrix): the mass matrix and the
-  // inertia forces are skipped (they vanish).
+  // Motionless (v = a = 0, no damping reference): the inertia and damping forces vanish
+  // and are skipped.
   bool at_rest = false;
+  // The matrix has a mass term (alpha_m M, or beta_v c_ext M): the mass matrix is needed
+  // even at rest (the static solver's pseudo-transient term lambda M).
+  bool mass_in_matrix = true;
   double external_damping = 0.0;  // 1/s, mass proportional
   // The velocities the external damping acts relative to; empty: zero
   // (SystemAssembly::set_damping_reference).
@@ -94,9 +97,12 @@ inline bool has_reference(const BeamEvaluation& e) { return e.damping_reference 
   const double* x = e.x + offset_;
   const double* v = e.v + offset_;
   frame_ = b.frame(x);
-  // At rest (a static evaluation) the inertia forces vanish and the matrix has no mass
-  // term: the mass matrix, a fifth of an evaluation, is not needed.
-  if (!e.at_rest) b.inertia(x, v, frame_, inertia_);
+  // At rest the inertia forces vanish: without a mass term in the matrix the mass matrix,
+  // a fifth of an evaluation, is not needed either, and with one only it is computed.
+  if (!e.at_rest)
+    b.inertia(x, v, frame_, inertia_);
+  else if (e.mass_in_matrix)
+    b.motionless_inertia(x, frame_, inertia_);
   own_.setZero();
   b.add_own_forces(x, v, frame_, own_.data());
   // Artificial external damping, mass proportional.
@@ -140,7 +146,7 @@ inline bool has_reference(const BeamEvaluation& e) { return e.damping_reference 
   const FlexibleBeam& b = *beam_;
   const int H = b.mode_count();
   const double* x = e.x + offset_;
-  if (e.at_rest) {
+  if (!e.mass_in_matrix) {
     D.setZero();
   } else {
     D = alpha_m * inertia_.mass;

@@ -37,16 +37,23 @@ M3<double> FlexibleBeam::orientation(const double* q) const {
   return mul_ref(a_ref_, cardan_of(V3<double>{q[3], q[4], q[5]}));
 }
 
-void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const {
+// One pass over the mode samples for both; without the forces (a motionless beam, where
+// they vanish) the velocity terms are skipped and the mass matrix is the same to the bit.
+template <bool kForces>
+void FlexibleBeam::inertia_terms(const double* q, const double* qd, const FrameRotation& frame,
+                                 BeamInertia& out) const {
   const int H = modes_->count(), n = 6 + H;
-  const Eigen::Map<const Eigen::VectorXd> w(q + 6, H), wd(qd + 6, H);
-  const V3<double> rates{qd[3], qd[4], qd[5]};
+  const Eigen::Map<const Eigen::VectorXd> w(q + 6, H);
   const Eigen::Matrix3d A = to_eigen(frame.A);
   const Eigen::Matrix3d G = to_eigen(frame.G);
-  const Eigen::Vector3d om = G * Eigen::Vector3d(rates[0], rates[1], rates[2]);
-  // G' rates = sum_k rate_k (dG/dangle_k rates).
+  Eigen::Vector3d om = Eigen::Vector3d::Zero();
   V3<double> gdot{0.0, 0.0, 0.0};
-  for (int k = 1; k < 3; ++k) gdot = add(gdot, scale(rates[k], mul(frame.dG[k], rates)));
+  if constexpr (kForces) {
+    const V3<double> rates{qd[3], qd[4], qd[5]};
+    om = G * Eigen::Vector3d(rates[0], rates[1], rates[2]);
+    // G' rates = sum_k rate_k (dG/dangle_k rates).
+    for (int k = 1; k < 3; ++k) gdot = add(gdot, scale(rates[k], mul(frame.dG[k], rates)));
+  }
 
   double m = 0.0;
   Eigen::Vector3d S = Eigen::Vector3d::Zero();
@@ -60,20 +67,31 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
     S += s.mass * u;
     Jpp += s.mass * ut.transpose() * ut;
     Jpw.noalias() += (s.mass * ut).lazyProduct(s.phi);
-    const Eigen::Vector3d pw = s.phi.lazyProduct(wd);
-    const Eigen::Vector3d gamma = om.cross(om.cross(u)) + 2.0 * om.cross(pw);
-    h.segment<3>(0) += s.mass * gamma;  // rotated by A below
-    h.segment<3>(3) += s.mass * ut * gamma;
-    h.segment(6, H).noalias() += s.phi.transpose().lazyProduct(s.mass * gamma);
+    if constexpr (kForces) {
+      const Eigen::Vector3d pw = s.phi.lazyProduct(Eigen::Map<const Eigen::VectorXd>(qd + 6, H));
+      const Eigen::Vector3d gamma = om.cross(om.cross(u)) + 2.0 * om.cross(pw);
+      h.segment<3>(0) += s.mass * gamma;  // rotated by A below
+      h.segment<3>(3) += s.mass * ut * gamma;
+      h.segment(6, H).noalias() += s.phi.transpose().lazyProduct(s.mass * gamma);
+    }
   }
-  h.segment<3>(0) = A * h.segment<3>(0).eval();
-  const Eigen::Vector3d Om = inv().sum_j.asDiagonal() * om + Eigen::Vector3d(inv().sum_j_psi.lazyProduct(wd));
-  h.segment<3>(3) += om.cross(Om);
+
+  if constexpr (kForces) {
+    h.segment<3>(0) = A * h.segment<3>(0).eval();
+    const Eigen::Map<const Eigen::VectorXd> wd(qd + 6, H);
+    const Eigen::Vector3d Om = inv().sum_j.asDiagonal() * om + Eigen::Vector3d(inv().sum_j_psi.lazyProduct(wd));
+    h.segment<3>(3) += om.cross(Om);
+  }
 
   BeamMatrix Mx = BeamMatrix::Zero(n, n);
   Mx.block<3, 3>(0, 0) = m * Eigen::Matrix3d::Identity();
   Mx.block<3, 3>(0, 3) = -A * skew(S);
-  Mx.block(0, 6, 3, H) = A.lazyProduct(inv().sum_m_phi);
+  // A sum_m_phi by hand: Eigen's packet product reads a 4-wide packet across A's last
+  // column, which GCC 12 reports (-Warray-bounds) wherever this function is inlined.
+  for (int j = 0; j < H; ++j)
+    for (int r = 0; r < 3; ++r)
+      Mx(r, 6 + j) =
+          A(r, 0) * inv().sum_m_phi(0, j) + A(r, 1) * inv().sum_m_phi(1, j) + A(r, 2) * inv().sum_m_phi(2, j);
   Mx.block<3, 3>(3, 3) = Jpp;
   Mx.block(3, 6, 3, H) = Jpw;
   Mx.block(6, 6, H, H) = inv().mww;
@@ -86,11 +104,23 @@ void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotatio
   out.mass.middleRows<3>(3) = G.transpose().lazyProduct(Mx.middleRows<3>(3));
   out.mass.middleCols<3>(3) = out.mass.middleCols<3>(3).lazyProduct(G).eval();
   out.mass = 0.5 * (out.mass + out.mass.transpose()).eval();
-  // B^T (Mx B' qd + h), B' qd = (0, G' qd_angles, 0).
-  BeamVector f = h;
-  f.noalias() += Mx.middleCols<3>(3).lazyProduct(Eigen::Vector3d(gdot[0], gdot[1], gdot[2]));
-  f.segment<3>(3) = G.transpose() * f.segment<3>(3).eval();
-  out.forces = f;
+  if constexpr (kForces) {
+    // B^T (Mx B' qd + h), B' qd = (0, G' qd_angles, 0).
+    BeamVector f = h;
+    f.noalias() += Mx.middleCols<3>(3).lazyProduct(Eigen::Vector3d(gdot[0], gdot[1], gdot[2]));
+    f.segment<3>(3) = G.transpose() * f.segment<3>(3).eval();
+    out.forces = f;
+  } else {
+    out.forces = BeamVector::Zero(n);
+  }
+}
+
+void FlexibleBeam::inertia(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const {
+  inertia_terms<true>(q, qd, frame, out);
+}
+
+void FlexibleBeam::motionless_inertia(const double* q, const FrameRotation& frame, BeamInertia& out) const {
+  inertia_terms<false>(q, nullptr, frame, out);
 }
 
 void FlexibleBeam::add_own_forces(const double* q, const double* qd, const FrameRotation& frame, double* f) const {

@@ -57,6 +57,8 @@ class FlexibleBeam {
   // Mass matrix and quadratic-velocity forces at (q, qd).
   void inertia(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const;
   void inertia(const double* q, const double* qd, BeamInertia& out) const { inertia(q, qd, frame(q), out); }
+  // The same at qd = 0: the mass matrix, and forces that vanish (written as zeros).
+  void motionless_inertia(const double* q, const FrameRotation& frame, BeamInertia& out) const;
   // Generalised forces of buoyed gravity (+e_z), elasticity and structural damping, added to f.
   void add_own_forces(const double* q, const double* qd, const FrameRotation& frame, double* f) const;
   void add_own_forces(const double* q, const double* qd, double* f) const { add_own_forces(q, qd, frame(q), f); }
@@ -86,6 +88,8 @@ class FlexibleBeam {
   double weight_per_length_;
   // The integrals that do not depend on w: the section's, shared.
   const ModeInvariants& inv() const { return modes_->invariants(); }
+  template <bool kForces>
+  void inertia_terms(const double* q, const double* qd, const FrameRotation& frame, BeamInertia& out) const;
 };
 
 }  // namespace tdsim::multibody

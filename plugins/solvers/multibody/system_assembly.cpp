@@ -182,9 +182,9 @@ void SystemAssembly::evaluate(const double* x, const double* v, const double* a,
   beam_eval_.x = x;
   beam_eval_.v = v;
   beam_eval_.external_damping = model_.external_damping;  // (the model's: a caller may change it)
-  beam_eval_.at_rest = alpha_m == 0.0 && beta_v == 0.0 && damping_reference_.empty() &&
-                       std::all_of(v, v + size(), [](double z) { return z == 0.0; }) &&
+  beam_eval_.at_rest = damping_reference_.empty() && std::all_of(v, v + size(), [](double z) { return z == 0.0; }) &&
                        std::all_of(a, a + size(), [](double z) { return z == 0.0; });
+  beam_eval_.mass_in_matrix = !beam_eval_.at_rest || (matrix && (alpha_m != 0.0 || beta_v != 0.0));
   element_input_.x = x;
   element_input_.v = v;
   element_input_.jacobian = matrix;

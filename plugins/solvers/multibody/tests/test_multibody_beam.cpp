@@ -115,6 +115,31 @@ TEST(MultibodyBeam, PowerBalanceOfTheInertiaForces) {
   }
 }
 
+// The static solver's pseudo-transient term needs the mass matrix of a motionless beam:
+// the mass-only evaluation must be the full one's at qd = 0 (whose velocity forces vanish)
+// to rounding,
+// and the mass matrix must not depend on qd at all.
+TEST(MultibodyBeam, MotionlessInertiaIsTheInertiaAtRest) {
+  for (int nm : {0, 3}) {
+    FreeBeam fb(nm);
+    Eigen::VectorXd q, qd;
+    random_state(fb.beam.size(), 23 + nm, q, qd);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+    BeamInertia moving, resting, motionless;
+    fb.beam.inertia(q.data(), qd.data(), moving);
+    fb.beam.inertia(q.data(), zero.data(), resting);
+    fb.beam.motionless_inertia(q.data(), fb.beam.frame(q.data()), motionless);
+    // (the two are compiled apart: the compiler may contract other products into FMAs)
+    const double scale = resting.mass.cwiseAbs().maxCoeff();
+    EXPECT_LE((motionless.mass - resting.mass).cwiseAbs().maxCoeff(), 1e-14 * scale) << "normal modes " << nm;
+    EXPECT_EQ((moving.mass - resting.mass).cwiseAbs().maxCoeff(), 0.0) << "normal modes " << nm;
+    EXPECT_EQ(resting.forces.cwiseAbs().maxCoeff(), 0.0) << "normal modes " << nm;
+    EXPECT_EQ(motionless.forces.size(), q.size());
+    EXPECT_EQ(motionless.forces.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_GT(moving.forces.cwiseAbs().maxCoeff(), 1e-3);  // (the state does move)
+  }
+}
+
 // An undamped free beam tumbling, spinning and vibrating keeps its energy (classical
 // fourth-order Runge-Kutta on the model's own equations, small step: the drift left is
 // the integrator's, O(h^4)).
