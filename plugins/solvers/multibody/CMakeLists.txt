@@ -9,6 +9,7 @@ add_library(tdsim_multibody_model STATIC
   beam_element.cpp
   connection_element.cpp
   contact_element.cpp
+  block_elimination.cpp
   block_tridiagonal_matrix.cpp
   system_assembly.cpp
   park_integrator.cpp
