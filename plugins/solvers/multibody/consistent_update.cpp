@@ -76,26 +76,31 @@ std::vector<WallContact> wall_contacts(const SystemAssembly& sys) {
   return out;
 }
 
-void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& contacts, const AlignedVector& x,
-                       const AlignedVector& dx, double alpha, AlignedVector& out, int threads) {
+ConsistentStep::ConsistentStep(const MultibodyModel& m, const std::vector<WallContact>& contacts,
+                               const AlignedVector& x, const AlignedVector& dx, int threads)
+    : m_(m), x_(x), dx_(dx), threads_(threads) {
   const int n = static_cast<int>(x.size());
   const int nb = m.beam_count();
-  const int nc = static_cast<int>(contacts.size());
   const double h = 1e-4;
-  std::vector<V3<double>> shift(nb + 1, V3<double>{0.0, 0.0, 0.0});
   AlignedVector xp(n), xm(n);  // x +- h dx
-  // The frames' orientations at x, x +- h dx and the result (whose angles are the linear
-  // ones: the corrections below move positions and node-2 coordinates only), computed once
-  // per beam (each was needed three times).
-  std::vector<M3<double>> A_x(nb), A_p(nb), A_m(nb), A_out(nb);
-  // Every loop below touches each beam's own coordinates only (a node on the wall is one
-  // beam's frame origin): work-shared, the same numbers on any number of threads.
+  // The frames' orientations at x and x +- h dx, computed once per beam (each is needed
+  // for the beam's own node 2 and the connection above the next).
+  std::vector<M3<double>> A_x(nb), A_p(nb), A_m(nb);
+  node2_offset_.resize(nb);
+  node2_rate_.resize(nb);
+  connection_rotation_.assign(nb, V3<double>{0.0, 0.0, 0.0});
+  connection_rate_.assign(nb, V3<double>{0.0, 0.0, 0.0});
+  // The held top never touches; the bit (node 2 of the last beam) keeps its linear step.
+  for (const WallContact& c : contacts)
+    if (c.node > 0 && c.node < nb) wall_.push_back({.node = c.node, .md = c.md});
+  const int nc = static_cast<int>(wall_.size());
+  // Every loop below touches each beam's own coordinates only: work-shared, the same
+  // numbers on any number of threads.
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
 #pragma omp for schedule(static)
     for (int b = 0; b < nb; ++b) {
       for (int i = m.offsets[b]; i < m.offsets[b + 1]; ++i) {
-        out[i] = x[i] + alpha * dx[i];
         xp[i] = x[i] + h * dx[i];
         xm[i] = x[i] - h * dx[i];
       }
@@ -103,61 +108,98 @@ void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& 
       A_x[b] = m.beams[b].orientation(x.data() + o);
       A_p[b] = m.beams[b].orientation(&xp[o]);
       A_m[b] = m.beams[b].orientation(&xm[o]);
-      A_out[b] = m.beams[b].orientation(out.data() + o);
+    }
+#pragma omp for schedule(static)
+    for (int k = 0; k < nc; ++k) {
+      WallNode& w = wall_[k];
+      const WellPoint wp = m.env.well->at(w.md);
+      w.old_position = node_position(m, x, w.node);
+      w.centre = wp.position;
+      w.tangent = wp.tangent;
+      w.before = normal_part(sub(w.old_position, w.centre), w.tangent);
+      w.r = norm3(w.before);
+    }
+    // Node 2's offset: its linear change by central differences (the error
+    // h^2 |d theta|^2 is far below the step's own second order).
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb; ++b) {
+      const FlexibleBeam& beam = m.beams[b];
+      const int o = m.offsets[b];
+      node2_rate_[b] = scale(0.5 / h, sub(node2_offset(beam, A_p[b], &xp[o]), node2_offset(beam, A_m[b], &xm[o])));
+      node2_offset_[b] = node2_offset(beam, A_x[b], x.data() + o);
+    }
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb - 1; ++b) {
+      const int oa = m.offsets[b];
+      connection_rate_[b] = scale(0.5 / h, sub(connection_rotation(A_p[b], &xp[oa], A_p[b + 1]),
+                                               connection_rotation(A_m[b], &xm[oa], A_m[b + 1])));
+      connection_rotation_[b] = connection_rotation(A_x[b], x.data() + oa, A_x[b + 1]);
+    }
+  }
+}
+
+void ConsistentStep::apply(double alpha, AlignedVector& out) const {
+  const MultibodyModel& m = m_;
+  const AlignedVector& x = x_;
+  const AlignedVector& dx = dx_;
+  const int nb = m.beam_count();
+  const int nc = static_cast<int>(wall_.size());
+  std::vector<V3<double>> shift(nb + 1, V3<double>{0.0, 0.0, 0.0});
+  // The result's frame orientations (its angles are the linear ones: the corrections below
+  // move positions and node-2 coordinates only).
+  std::vector<M3<double>> A_out(nb);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb; ++b) {
+      for (int i = m.offsets[b]; i < m.offsets[b + 1]; ++i) out[i] = x[i] + alpha * dx[i];
+      A_out[b] = m.beams[b].orientation(out.data() + m.offsets[b]);
     }
     // Nodes on the wall: the shift that takes the linear position back to the linear
     // distance from the centreline (a second-order correction normal to the hole axis).
 #pragma omp for schedule(static)
     for (int k = 0; k < nc; ++k) {
-      const WallContact& c = contacts[k];
-      // The held top never touches; the bit (node 2 of the last beam) keeps its linear step.
-      if (c.node <= 0 || c.node >= nb) continue;
-      const WellPoint wp = m.env.well->at(c.md);
-      const V3<double> old_position = node_position(m, x, c.node);
-      const V3<double> centre = wp.position;
-      const V3<double> before = normal_part(sub(old_position, centre), wp.tangent);
-      const double r = norm3(before);
+      const WallNode& w = wall_[k];
+      const double r = w.r;
       if (!(r > 1e-9)) continue;
-      const int o = m.offsets[c.node];
+      const int o = m.offsets[w.node];
       const V3<double> moved{out[o], out[o + 1], out[o + 2]};
-      const V3<double> after = normal_part(sub(moved, centre), wp.tangent);
+      const V3<double> after = normal_part(sub(moved, w.centre), w.tangent);
       const double r_after = norm3(after);
       if (!(r_after > 1e-9)) continue;
-      const double r_target = r + dot(sub(moved, old_position), scale(1.0 / r, before));
-      shift[c.node] = scale(r_target / r_after - 1.0, after);
-      for (int i = 0; i < 3; ++i) out[o + i] += shift[c.node][i];
+      const double r_target = r + dot(sub(moved, w.old_position), scale(1.0 / r, w.before));
+      shift[w.node] = scale(r_target / r_after - 1.0, after);
+      for (int i = 0; i < 3; ++i) out[o + i] += shift[w.node][i];
     }
-    // Node 2 of every beam: the old offset plus its linear change (by central differences:
-    // the error h^2 |d theta|^2 is far below the step's own second order), plus the shift
-    // of the next node less that of its own frame origin.
+    // Node 2 of every beam: the old offset plus its linear change, plus the shift of the
+    // next node less that of its own frame origin.
 #pragma omp for schedule(static)
     for (int b = 0; b < nb; ++b) {
-      const FlexibleBeam& beam = m.beams[b];
-      const int o = m.offsets[b];
-      const V3<double> rate =
-          scale(0.5 / h, sub(node2_offset(beam, A_p[b], &xp[o]), node2_offset(beam, A_m[b], &xm[o])));
-      V3<double> target = add(node2_offset(beam, A_x[b], x.data() + o), scale(alpha, rate));
+      V3<double> target = add(node2_offset_[b], scale(alpha, node2_rate_[b]));
       target = add(target, sub(shift[b + 1], shift[b]));
-      double* q = out.data() + o;
+      double* q = out.data() + m.offsets[b];
       const V3<double> u = mul_t(A_out[b], target);
       q[6] = u[0];
       q[7] = u[1];
-      q[8] = u[2] - beam.length();
+      q[8] = u[2] - m.beams[b].length();
     }
     // Node 2's elastic rotation w[3..5] of every beam with a connection below it: whatever
     // gives the connection its old rotation plus the linear change (reads the frames only).
 #pragma omp for schedule(static)
     for (int b = 0; b < nb - 1; ++b) {
       const int oa = m.offsets[b];
-      const V3<double> rate = scale(0.5 / h, sub(connection_rotation(A_p[b], &xp[oa], A_p[b + 1]),
-                                                 connection_rotation(A_m[b], &xm[oa], A_m[b + 1])));
-      const V3<double> target = add(connection_rotation(A_x[b], x.data() + oa, A_x[b + 1]), scale(alpha, rate));
+      const V3<double> target = add(connection_rotation_[b], scale(alpha, connection_rate_[b]));
       // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
       const M3<double> r2 = mul(A_out[b + 1], transposed(rotation_with_small_vector(target)));
       const V3<double> p = cayley_vector(mul_tn(A_out[b], r2));
       for (int i = 0; i < 3; ++i) out[oa + 9 + i] = p[i];
     }
   }
+}
+
+void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& contacts, const AlignedVector& x,
+                       const AlignedVector& dx, double alpha, AlignedVector& out, int threads) {
+  ConsistentStep(m, contacts, x, dx, threads).apply(alpha, out);
 }
 
 }  // namespace tdsim::multibody

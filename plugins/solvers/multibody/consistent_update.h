@@ -35,8 +35,37 @@ struct WallContact {
 // The nodes touching the wall in the last evaluation of sys.
 std::vector<WallContact> wall_contacts(const SystemAssembly& sys);
 
-// out = x + alpha dx, then corrected as above (out may not alias x); on threads threads,
-// with the same result on any number.
+// The step from x along dx, for any fraction alpha of it: what does not depend on alpha
+// (the frames at x and x +- h dx, the linear changes of node 2's offsets and of the
+// connections' rotations, the wall at the contacts) is computed once, so that a line
+// search's shorter trials cost only their own part (they were half of the update's time).
+// x and dx must outlive it.
+class ConsistentStep {
+ public:
+  ConsistentStep(const MultibodyModel& model, const std::vector<WallContact>& contacts, const AlignedVector& x,
+                 const AlignedVector& dx, int threads = 1);
+  // out = x + alpha dx, then corrected as above (out may not alias x); the same result on
+  // any number of threads.
+  void apply(double alpha, AlignedVector& out) const;
+
+ private:
+  struct WallNode {  // a contact's node and the wall at it, at x
+    int node = 0;
+    double md = 0.0;  // its nearest md on the centreline
+    V3<double> centre{}, tangent{}, old_position{}, before{};
+    double r = 0.0;  // |before|: the distance from the centreline normal to it
+  };
+  const MultibodyModel& m_;
+  const AlignedVector& x_;
+  const AlignedVector& dx_;
+  int threads_;
+  std::vector<WallNode> wall_;
+  // Per beam: node 2's offset from the frame origin at x and its rate along dx; the
+  // rotation of the connection below and its rate.
+  std::vector<V3<double>> node2_offset_, node2_rate_, connection_rotation_, connection_rate_;
+};
+
+// ConsistentStep(model, contacts, x, dx, threads).apply(alpha, out).
 void consistent_update(const MultibodyModel& model, const std::vector<WallContact>& contacts, const AlignedVector& x,
                        const AlignedVector& dx, double alpha, AlignedVector& out, int threads = 1);
 

@@ -93,9 +93,10 @@ bool descend(SystemAssembly& sys, LinearSolver& solver, AlignedVector& x, const 
     double alpha = tmax > opt.max_translation ? opt.max_translation / tmax : 1.0;
     const double alpha_full = alpha;
     bool accepted = false;
+    const ConsistentStep update(m, wall, x, dx, sys.threads());
     for (int cut = 0; cut <= opt.max_step_cuts && !accepted; ++cut) {
       if (cut > 0) alpha *= 0.5;
-      consistent_update(m, wall, x, dx, alpha, trial, sys.threads());
+      update.apply(alpha, trial);
       sys.evaluate(trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
       double change, predicted;
       energy_change(sys, x, trial, residual0, friction0, step, change, predicted);

@@ -88,8 +88,9 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
     }
     const double alpha_full = alpha;
     bool decreased = false;
+    const ConsistentStep step(m, wall, x, dx, sys.threads());
     for (int cut = 0; cut <= opt.max_step_cuts; ++cut) {
-      consistent_update(m, wall, x, dx, alpha, trial, sys.threads());
+      step.apply(alpha, trial);
       sys.evaluate(trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
       const double r1 = norm2(sys.residual());
       if (std::isfinite(r1) && r1 <= (1.0 - 1e-4 * alpha) * r0) {
