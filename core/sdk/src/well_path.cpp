@@ -118,7 +118,9 @@ std::size_t WellPath::interval_at(double md) const {
   return std::min(after - 1, n - 2);
 }
 
-WellPoint WellPath::at(double md) const {
+WellPoint WellPath::at(double md) const { return point_at(md, true); }
+
+WellPoint WellPath::point_at(double md, bool angles) const {
   WellPoint point;
   point.md = md;
   const std::size_t n = stations_.size();
@@ -134,7 +136,7 @@ WellPoint WellPath::at(double md) const {
     const std::size_t end = (before || n == 1) ? 0 : n - 1;
     point.tangent = tangents_[end];
     point.position = positions_[end] + (md - stations_[end].md) * point.tangent;
-    inclination_azimuth(point.tangent, point.inclination, point.azimuth);
+    if (angles) inclination_azimuth(point.tangent, point.inclination, point.azimuth);
     return point;
   }
 
@@ -170,7 +172,7 @@ WellPoint WellPath::at(double md) const {
   point.tangent = cos_ks * u + sin_ks * w;
   point.curvature_vector = kappa * ((-sin_ks) * u + cos_ks * w);
   point.curvature = kappa;
-  inclination_azimuth(point.tangent, point.inclination, point.azimuth);
+  if (angles) inclination_azimuth(point.tangent, point.inclination, point.azimuth);
   return point;
 }
 
@@ -208,7 +210,7 @@ double WellPath::nearest_md(const Vec3& p, double md_guess) const {
   // f(s) = (p - c(s)) . t(s) = -1/2 d|p - c|^2/ds: zero at the nearest point, decreasing
   // through it (f' = -1 + (p - c) . dt/ds < 0 at a minimum of the distance).
   auto evaluate = [&](double s, double& f, double& df) {
-    const WellPoint wp = at(s);
+    const WellPoint wp = point_at(s, false);
     const Vec3 r = p - wp.position;
     f = dot(r, wp.tangent);
     df = -1.0 + dot(r, wp.curvature_vector);

@@ -73,6 +73,10 @@ class WellPath {
   std::size_t interval_at(double md) const;
 
  private:
+  // at(md), with the inclination and azimuth (two atan2) only if angles: nearest_md's
+  // Newton steps need the position, tangent and curvature only.
+  WellPoint point_at(double md, bool angles) const;
+
   std::vector<SurveyStation> stations_;
   std::vector<Vec3> positions_;
   std::vector<Vec3> tangents_;
