@@ -89,7 +89,8 @@ TEST(CommandLine, ModelsEnginesIsCheckedWhenEngineOverridesIt) {
   const auto r =
       run_tdsim({"run", (dir / "case.yaml").string(), "--engine", "softstring", "--out", (dir / "out").string()}, dir);
   expect_bad_input(r, "models.engines[1]", dir / "out");
-  EXPECT_NE(r.err.find(":" + std::to_string(line) + ":"), std::string::npos) << r.err;  // the line of the entry
+  const std::string at_line = ':' + std::to_string(line) + ':';  // the line of the entry
+  EXPECT_NE(r.err.find(at_line), std::string::npos) << r.err;
 }
 
 TEST(Provenance, SummarySaysWhichCodeCaseAndPluginsMadeEachResult) {

@@ -54,7 +54,9 @@ TEST(SplitFrictionEngines, FactorsMeanTheSameInEveryEngine) {
       SCOPED_TRACE(op);
       ASSERT_TRUE(other.count(op));
       EXPECT_NEAR(other.at(op).first / ref.first, 1.0, e.hook);
-      if (std::abs(ref.second) > 1.0) EXPECT_NEAR(other.at(op).second / ref.second, 1.0, e.torque);
+      if (std::abs(ref.second) > 1.0) {
+        EXPECT_NEAR(other.at(op).second / ref.second, 1.0, e.torque);
+      }
     }
   }
 }
