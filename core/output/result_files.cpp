@@ -176,7 +176,11 @@ static std::string fixed(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
   std::ostringstream o;
   o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
+  std::string s = o.str();
+  // A value that rounds to zero is shown without its sign: "-0.000" kN*m on a trip out
+  // (the multibody torque's rounding noise) reads as a reversed torque.
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
 }
 
 void print_result_table(std::ostream& out, const Case& c, const std::vector<RunRecord>& records, UnitSystem units) {
