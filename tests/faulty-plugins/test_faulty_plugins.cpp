@@ -110,6 +110,8 @@ TEST_P(FaultyPluginRuns, AreNumericalFailuresNamingPluginOperationAndDepth) {
   EXPECT_NE(message.find(f.plugin), std::string::npos) << message;
   if (std::string(f.plugin) != "test-throwing-engine") {
     EXPECT_NE(message.find(" md "), std::string::npos) << message;
+    // ... and the hole section there: a place the engine really evaluated, not an empty one.
+    EXPECT_NE(message.find(" m in "), std::string::npos) << message;
   }
   // No profile of a failed run is presented as a result.
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / (std::string("trip-out.") + f.engine + ".csv")));

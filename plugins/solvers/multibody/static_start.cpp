@@ -35,7 +35,8 @@ void tilt_to(const M3<double>& a_ref, const V3<double>& d, double* q) {
 
 }  // namespace
 
-double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter) {
+double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter,
+                   const ContactPlace& place) {
   const double clearance = 0.5 * hole_diameter - contact_radius;
   if (!(normal_force > 0.0)) return clearance;
   // Newton on N(delta) = normal_force from a 1 mm guess; the step is limited to halving
@@ -43,6 +44,7 @@ double wall_offset(const ContactLaw& law, double normal_force, double contact_ra
   ContactInput in;
   in.contact_radius = contact_radius;
   in.hole_diameter = hole_diameter;
+  in.place = place;
   double delta = 1e-3;
   for (int it = 0; it < 60; ++it) {
     in.penetration = delta;
@@ -152,7 +154,12 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
     const double dn = tdsim::norm(nd.contact_direction);
     if (i == 0 || !(nd.normal_force > 0.0) || !(dn > 0.5) || !contact) continue;
     const double md = model.node_md[i] + nd.stretch;
-    const double r = wall_offset(*contact, nd.normal_force, nd.contact_radius, c.hole_at(md).diameter);
+    ContactPlace place;
+    place.md = md;
+    place.hole_section = static_cast<int>(c.hole_index_at(md));
+    place.hole_section_name = c.hole[place.hole_section].name.c_str();
+    const double r =
+        wall_offset(*contact, nd.normal_force, nd.contact_radius, c.hole[place.hole_section].diameter, place);
     for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * nd.contact_direction[k] / dn;
   }
   set_initial_from_static(model, st, x);

@@ -47,7 +47,9 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
                                     const ContactLaw* contact, AlignedVector& x);
 
 // Where a node pressed on the wall with normal force N sits off the centreline: the
-// distance D / 2 - r_c + delta with delta the contact law's penetration at N.
-double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter);
+// distance D / 2 - r_c + delta with delta the contact law's penetration at N. place: where
+// the node is, for the law (and for the message that names a faulty plugin's md).
+double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter,
+                   const ContactPlace& place);
 
 }  // namespace tdsim::multibody
