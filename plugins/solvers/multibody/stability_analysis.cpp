@@ -49,7 +49,7 @@ StabilityAnalysis analyse_stability(SystemAssembly& sys, const AlignedVector& x,
     return llt.factor(sys, scale, big, sigma);
   };
   // sigma below the lowest eigenvalue: from just below zero down tenfold, then narrowed.
-  double sigma = -out.negative_threshold;
+  double sigma = -opt.initial_shift * out.negative_threshold;
   if (!positive_definite_above(sigma)) {
     double above = sigma;  // an eigenvalue is below this
     bool found = false;

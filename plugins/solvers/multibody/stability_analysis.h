@@ -9,7 +9,7 @@
 // shift-invert Lanczos (Spectra's SymEigsShiftSolver) on a sparse Cholesky factorisation
 // of K_sym - sigma I with sigma below the lowest eigenvalue. The factorisation is its own
 // certificate: it succeeds exactly when K_sym - sigma I is positive definite. So sigma
-// starts just below zero (at the matrix's roundoff level) and, where the factorisation
+// starts just below zero (a thousandth of the matrix's roundoff level) and, where the factorisation
 // fails (an eigenvalue below sigma), steps down tenfold until it succeeds and is then
 // narrowed by geometric bisection, so that Lanczos converges fast on the eigenvalues just
 // above it.
@@ -35,6 +35,14 @@ struct StabilityOptions {
   // equilibrium unstable); the symmetric part of the assembled matrix is exact to the
   // roundoff of its largest entries (connections, contacts: 1e8-1e11 N/m).
   double negative_tolerance = 1e-11;
+  // The first shift sigma, as a fraction of that threshold below zero. Lanczos on the
+  // shifted inverse separates the lowest eigenvalues by (lambda_2 - lambda_1) /
+  // (lambda_2 - sigma): at sigma = -threshold (5.4 N/m on erd-10km) every eigenvalue
+  // of the string's soft modes (1e-4 - 1e-2 N/m) maps to nearly 1 / 5.4, and the restarts
+  // grew with their number, i.e. with the length (31 products on 2.5 km, 297 on 20 km); at
+  // a thousandth of it 31 on every length of the family. An eigenvalue between the shift
+  // and -threshold (roundoff-level, still stable) only costs a few more factorisations.
+  double initial_shift = 1e-3;
 };
 
 struct StabilityAnalysis {
