@@ -61,6 +61,17 @@ V3<double> cayley_vector(const M3<double>& r) {
   return scale(2.0 * std::tan(0.5 * angle) / s, v);
 }
 
+// A rotation vector v, in coordinates of a frame that spins by `spin` about its own z axis
+// over the whole step, after the fraction alpha of a step that changes it by rate (per unit
+// step, linearly): the spin's part of that change, -spin e_z x v, taken as the exact turn
+// R_z(-alpha spin) v it stands for, the rest linearly. To first order v + alpha rate; for a
+// pure spin |v| stays, where the linear change would lengthen it by (alpha spin)^2 / 2.
+V3<double> turned_with_spin(const V3<double>& v, const V3<double>& rate, double spin, double alpha) {
+  const V3<double> u = add(v, scale(alpha, add(rate, scale(spin, V3<double>{-v[1], v[0], 0.0}))));
+  const double c = std::cos(alpha * spin), s = std::sin(alpha * spin);
+  return {c * u[0] + s * u[1], -s * u[0] + c * u[1], u[2]};
+}
+
 // The part of v normal to the unit vector t.
 V3<double> normal_part(const V3<double>& v, const V3<double>& t) { return sub(v, scale(dot(v, t), t)); }
 }  // namespace
@@ -184,17 +195,25 @@ void ConsistentStep::apply(double alpha, AlignedVector& out) const {
       q[8] = u[2] - m.beams[b].length();
     }
     // Node 2's elastic rotation w[3..5] of every beam with a connection below it: whatever
-    // gives the connection its old rotation plus the linear change (reads the frames only).
+    // gives the connection its old rotation plus its change, the next frame's spin taken as
+    // the exact turn (reads the frames only).
 #pragma omp for schedule(static)
     for (int b = 0; b < nb - 1; ++b) {
       const int oa = m.offsets[b];
-      const V3<double> target = add(connection_rotation_[b], scale(alpha, connection_rate_[b]));
+      const V3<double> target =
+          turned_with_spin(connection_rotation_[b], connection_rate_[b], dx[m.offsets[b + 1] + 5], alpha);
       // R2 = A_next R_rel^T, with R_rel the connection's rotation R2^T A_next.
       const M3<double> r2 = mul(A_out[b + 1], transposed(rotation_with_small_vector(target)));
       const V3<double> p = cayley_vector(mul_tn(A_out[b], r2));
       for (int i = 0; i < 3; ++i) out[oa + 9 + i] = p[i];
     }
   }
+  // The bit's node 2 has no connection below: its elastic rotation, in its own frame,
+  // turns with that frame's spin the same way.
+  const int o = m.offsets[nb - 1];
+  const V3<double> bit = turned_with_spin(V3<double>{x[o + 9], x[o + 10], x[o + 11]},
+                                          V3<double>{dx[o + 9], dx[o + 10], dx[o + 11]}, dx[o + 5], alpha);
+  for (int i = 0; i < 3; ++i) out[o + 9 + i] = bit[i];
 }
 
 void consistent_update(const MultibodyModel& m, const std::vector<WallContact>& contacts, const AlignedVector& x,

@@ -14,6 +14,14 @@
 //   from the centreline changes by the linear amount only and the rest of its motion
 //   turns it about the centreline; node 2 of the beam above follows it by the same shift,
 //   so that the connection between them sees none of it.
+// - A frame that spins by phi about its own axis turns the rotation vector v of the
+//   connection below it (in node 2's coordinates) exactly by R_z(-phi); the linear step
+//   does so to first order only and lengthens v by phi^2 / 2 |v|. The whole string's torsion
+//   is soft (GJ / L: 60 N*m/rad on 20 km), so Newton spins the lower string by tenths of a
+//   radian to radians, and the stiff connections, bent with the string, felt that second
+//   order as kN*m (erd-20km rotary drilling: 1208 N of a step's second-order remainder,
+//   37 N with the exact turn). Here the spin's part of v's change is that exact turn, and
+//   the bit's node-2 rotation (no connection below) turns with its frame the same way.
 // To first order this is the step x + alpha dx.
 #pragma once
 

@@ -155,5 +155,54 @@ TEST(MultibodyConsistentUpdate, StiffElementsSeeOnlyTheLinearisedChange) {
   EXPECT_LT(e_corrected, 0.1 * e_plain) << "plain " << e_plain << " N, corrected " << e_corrected << " N";
 }
 
+// The rotation of the connection below beam b, in node 2's coordinates, as the element
+// sees it (rotation_vector_small(R2^T A_next)).
+V3<double> connection_rotation(const MultibodyModel& m, const AlignedVector& x, int b) {
+  const double* q = x.data() + m.offsets[b];
+  const M3<double> r2 = mul(m.beams[b].orientation(q), cayley(V3<double>{q[9], q[10], q[11]}));
+  return rotation_vector_small(mul_tn(r2, m.beams[b + 1].orientation(x.data() + m.offsets[b + 1])));
+}
+
+// Every frame spun by phi about its own axis, node 2's elastic coordinates turned back to
+// first order: a twist of the whole string that leaves its shape where it is. Its exact
+// form changes no strain (the sections are round); a linear change lengthens a bent
+// connection's rotation vector, or a beam's node-2 offset and bending, by phi^2 / 2.
+TEST(MultibodyConsistentUpdate, ASpinOfEveryFrameLeavesTheBendingAsItWas) {
+  Fixture f;
+  const MultibodyModel& m = f.t->model;
+  const int n = m.size(), nb = m.beam_count();
+  const double phi = 0.4;  // rad: the size of Newton's spins on a 20 km string
+  AlignedVector spin(n, 0.0);
+  for (int b = 0; b < nb; ++b) {
+    const int o = m.offsets[b];
+    spin[o + 5] = phi;
+    spin[o + 6] = phi * f.x[o + 7];
+    spin[o + 7] = -phi * f.x[o + 6];
+    spin[o + 9] = phi * f.x[o + 10];
+    spin[o + 10] = -phi * f.x[o + 9];
+  }
+  SystemAssembly sys(m, 1);
+  AlignedVector turned(n), plain(n);
+  consistent_update(m, {}, f.x, spin, 1.0, turned);
+  for (int i = 0; i < n; ++i) plain[i] = f.x[i] + spin[i];
+  double bent = 0.0, change = 0.0;
+  for (int b = 0; b + 1 < nb; ++b) {
+    const V3<double> v0 = connection_rotation(m, f.x, b);
+    bent = std::max(bent, norm3(v0));
+    change = std::max({change, std::abs(norm3(connection_rotation(m, turned, b)) - norm3(v0)),
+                       std::abs(connection_rotation(m, turned, b)[2] - v0[2])});
+  }
+  ASSERT_GT(bent, 1e-4);  // rad: the connections are bent (the test needs it)
+  EXPECT_LT(change, 1e-9 * bent) << "largest rotation " << bent << " rad";
+  // The bit's node 2 (no connection below) keeps its bending in its frame's coordinates.
+  const int o = m.offsets[nb - 1];
+  const double w0 = std::hypot(f.x[o + 9], f.x[o + 10]), w1 = std::hypot(turned[o + 9], turned[o + 10]);
+  EXPECT_NEAR(w1, w0, 1e-12 + 1e-9 * w0);
+  // And so every beam's strain energy stays, to roundoff; the plain step's grows.
+  const double e0 = sys.strain_energy(f.x.data());
+  EXPECT_NEAR(sys.strain_energy(turned.data()), e0, 1e-8 * e0);
+  EXPECT_GT(std::abs(sys.strain_energy(plain.data()) - e0), 1e-3 * e0);
+}
+
 }  // namespace
 }  // namespace tdsim::multibody
