@@ -33,6 +33,50 @@ void tilt_to(const M3<double>& a_ref, const V3<double>& d, double* q) {
   q[3] = std::atan2(-db[1], db[2]);
 }
 
+// The chain's contact at md s between its nodes j and j + 1 (nominal md; s past the last
+// node: the last node's). The chain's geometry is the unstretched string's: its node j
+// feels the hole at md_j, while the multibody node it stands for sits at md_j + stretch,
+// metres further down on a long string in tension (8.8 m at md 9700 of erd-10km's trip
+// out). Taking the chain's contact at the node's own md instead puts the start's contact
+// pattern where the hole's doglegs are.
+struct ChainContact {
+  double normal_force = 0.0;
+  V3<double> direction{};  // unit
+};
+
+ChainContact chain_contact_at(const std::vector<static_chain::NodeState>& nodes, const AlignedVector& node_md, int j,
+                              double s) {
+  const auto unit = [](const Vec3& d, V3<double>& out) {
+    const double n = tdsim::norm(d);
+    if (!(n > 0.5)) return false;
+    for (int k = 0; k < 3; ++k) out[k] = d[k] / n;
+    return true;
+  };
+  const int last = static_cast<int>(nodes.size()) - 1;
+  const int k = std::min(j + 1, last);
+  const double w = k > j ? std::clamp((s - node_md[j]) / (node_md[k] - node_md[j]), 0.0, 1.0) : 0.0;
+  V3<double> da{}, db{};
+  const bool a = nodes[j].normal_force > 0.0 && unit(nodes[j].contact_direction, da);
+  const bool b = nodes[k].normal_force > 0.0 && unit(nodes[k].contact_direction, db);
+  ChainContact out;
+  if (a && b) {  // both on the wall: the force and the direction in between
+    const V3<double> d = add(scale(1.0 - w, da), scale(w, db));
+    const double n = norm3(d);
+    if (n > 1e-6) {
+      out.normal_force = (1.0 - w) * nodes[j].normal_force + w * nodes[k].normal_force;
+      out.direction = scale(1.0 / n, d);
+      return out;
+    }
+  }
+  // One of them off the wall (or opposite directions): the nearer one's contact.
+  const bool near_a = w < 0.5;
+  if (near_a ? a : b) {
+    out.normal_force = near_a ? nodes[j].normal_force : nodes[k].normal_force;
+    out.direction = near_a ? da : db;
+  }
+  return out;
+}
+
 }  // namespace
 
 double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter,
@@ -148,19 +192,26 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
   // Each node at the wall where the chain's contact force presses it (StaticStart).
   st.lateral.assign(nb + 1, V3<double>{0.0, 0.0, 0.0});
   for (int i = 0; i <= nb; ++i) {
-    const static_chain::NodeState& nd = chain.nodes[i];
-    st.stretch.push_back(nd.stretch);
-    st.twist.push_back(nd.twist);
-    const double dn = tdsim::norm(nd.contact_direction);
-    if (i == 0 || !(nd.normal_force > 0.0) || !(dn > 0.5) || !contact) continue;
-    const double md = model.node_md[i] + nd.stretch;
+    st.stretch.push_back(chain.nodes[i].stretch);
+    st.twist.push_back(chain.nodes[i].twist);
+  }
+  if (!contact) {
+    set_initial_from_static(model, st, x);
+    return "";
+  }
+  int j = 0;  // the chain node at or above md s (s grows with i)
+  for (int i = 1; i <= nb; ++i) {
+    const double md = model.node_md[i] + st.stretch[i];
+    while (j < nb && model.node_md[j + 1] <= md) ++j;
+    const ChainContact cc = chain_contact_at(chain.nodes, model.node_md, j, md);
+    if (!(cc.normal_force > 0.0)) continue;
     ContactPlace place;
     place.md = md;
     place.hole_section = static_cast<int>(c.hole_index_at(md));
     place.hole_section_name = c.hole[place.hole_section].name.c_str();
-    const double r =
-        wall_offset(*contact, nd.normal_force, nd.contact_radius, c.hole[place.hole_section].diameter, place);
-    for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * nd.contact_direction[k] / dn;
+    const double r = wall_offset(*contact, cc.normal_force, chain.nodes[i].contact_radius,
+                                 c.hole[place.hole_section].diameter, place);
+    for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * cc.direction[k];
   }
   set_initial_from_static(model, st, x);
   return "";

@@ -9,7 +9,10 @@
 // every beam is bent along the hole:
 // - node i at the wall point of md s_i: the centreline point plus the clearance (and the
 //   contact law's penetration at the chain's normal force) along the chain's contact
-//   direction; s_i such that the beam above carries exactly the chain's axial force;
+//   direction; s_i such that the beam above carries exactly the chain's axial force. The
+//   chain solves on the unstretched string, so its contact is taken at md s_i (between its
+//   nodes), not at node i's nominal md: on erd-10km's trip out the two are 8.8 m apart at
+//   the doglegs of md 9700, and the start's nodes crossed the hole there two beams late;
 // - each frame along the hole tangent at its node, spun by the chain's twist;
 // - node 2's elastic rotation the turn of the tangent over the beam, minus the part the
 //   connection takes (the connection stands for a piece l_c of beam, README "Connections"),

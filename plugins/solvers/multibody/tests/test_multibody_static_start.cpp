@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "consistent_update.h"
+#include "eigen_sparse_solver.h"
 #include "multibody_test_support.h"
+#include "static_newton.h"
 #include "static_start.h"
 
 namespace tdsim::multibody {
@@ -59,6 +62,72 @@ TEST(MultibodyStaticStart, ConnectionsCarryTheChainsForceAndTorque) {
   // of the tension and 3.7 % of the torque.
   EXPECT_LT(axial, 0.02 * tension);
   EXPECT_LT(torsion, 0.1 * torque);
+}
+
+// A soft (composite, 20 GPa) string pulled out through a sharp turn at the end of a long
+// hold: it stretches by metres above the turn, so that its nodes sit there metres below
+// their unstretched md, where the static chain solves.
+const char* kStretchCase = R"(
+name: stretched start
+well:
+  survey:
+    stations: [[0, 0, 0], [300, 0, 0], [600, 60, 0], [1200, 60, 0], [1260, 60, 40], [1500, 60, 40]]
+  hole:
+    - {name: open hole, to_md: 1500, diameter: 0.2159, friction: 0.3}
+fluid: {density: 1100}
+string:
+  - {name: collars, length: 60, od: 0.1651, id: 0.0714, joint_length: 9.1}
+  - {name: composite pipe, length: fill, od: 0.127, id: 0.1086, linear_mass: 31.2, E: 20e9, joint_length: 9.1}
+operations:
+  - {name: trip out, type: trip_out, speed: "0.3 m/s"}
+)";
+
+// The direction of node i's offset from the hole axis (frame origins), unit.
+V3<double> lateral_direction(const MultibodyModel& m, const AlignedVector& x, int i) {
+  const int o = m.offsets[i];
+  const Vec3 p{x[o], x[o + 1], x[o + 2]};
+  const WellPoint wp = m.env.well->at(m.env.well->nearest_md(p, m.node_md[i]));
+  V3<double> d{};
+  for (int k = 0; k < 3; ++k) d[k] = x[o + k] - wp.position[k];
+  const double along = d[0] * wp.tangent[0] + d[1] * wp.tangent[1] + d[2] * wp.tangent[2];
+  for (int k = 0; k < 3; ++k) d[k] -= along * wp.tangent[k];
+  return scale(1.0 / norm3(d), d);
+}
+
+// Where the string crosses from the low side to the inside of the turn, the start puts
+// every node on the side of the hole where the equilibrium has it: the chain's contact is
+// taken at the node's stretched md. (Taken at its nominal md, the crossing came a beam
+// late and a node started 50-60 degrees round the wall from its place at rest.)
+TEST(MultibodyStaticStart, NodesStartOnTheSideOfTheHoleTheyRestOn) {
+  Plugins plugins;
+  ModelOptions opt;
+  opt.beams_per_joint = 2;
+  auto t = testing::make_model(kStretchCase, opt, plugins);
+  const MultibodyModel& m = t->model;
+  AlignedVector x = m.initial_state;
+  ASSERT_EQ(start_from_static_chain(t->kase, t->kase.operations[0], t->source, m, 2, plugins.friction(),
+                                    &plugins.contact(), x),
+            "");
+  AlignedVector rest = x;
+  SystemAssembly sys(m, 1);
+  auto solver = make_eigen_sparse_solver();
+  const StaticNewtonReport rep = solve_static(sys, *solver, rest, StaticNewtonOptions{});
+  ASSERT_TRUE(rep.converged) << rep.message;
+  double stretch_at_turn = 0.0, worst = 0.0, worst_md = 0.0;
+  for (int i = 1; i < m.beam_count(); ++i) {
+    if (m.node_md[i] < 1150.0 || m.node_md[i] > 1320.0) continue;
+    const int o = m.offsets[i];
+    const Vec3 p{rest[o], rest[o + 1], rest[o + 2]};
+    stretch_at_turn = std::max(stretch_at_turn, m.env.well->nearest_md(p, m.node_md[i]) - m.node_md[i]);
+    const double c = std::clamp(dot(lateral_direction(m, x, i), lateral_direction(m, rest, i)), -1.0, 1.0);
+    const double angle = std::acos(c) * 180.0 / M_PI;
+    if (angle > worst) {
+      worst = angle;
+      worst_md = m.node_md[i];
+    }
+  }
+  ASSERT_GT(stretch_at_turn, 2.0);  // m: the test needs a string stretched by more than a few beams' gap
+  EXPECT_LT(worst, 30.0) << "degrees, at md " << worst_md << " m; stretch " << stretch_at_turn << " m";
 }
 
 }  // namespace
