@@ -77,6 +77,78 @@ ChainContact chain_contact_at(const std::vector<static_chain::NodeState>& nodes,
   return out;
 }
 
+// A node of the start as the wall sees it: its (stretched) md, the chain's tension there,
+// and whether the chain presses it on the wall, with what lateral load (N/m).
+struct WallSpan {
+  double md = 0.0, tension = 0.0, load = 0.0;
+  bool touching = false;
+};
+
+// Where the chain's contact jumps across the hole between two neighbouring nodes (the end
+// of a build in tension: the inside of the curve above, the low side below), the string
+// crosses the hole on a free span, which the chain's rigid segments cannot: each node
+// would start on one wall or the other, the hole's width apart, and Newton would take one
+// 1 cm step limit after another to take them across (erd-20km, rotating off bottom, at the
+// end of the build at md 1260: 12 kN out of balance at the jump, 16 of 26 iterations).
+// Here the nodes of that span start on the cable that crosses it: tension T, lateral load
+// q1 towards the first wall above the jump and q2 towards the second below it; leaving the
+// first wall tangentially at s0 - a and meeting the second at s0 + b, the gap d between
+// the walls is crossed by y = q1 (s - s0 + a)^2 / 2T, then d - q2 (s0 + b - s)^2 / 2T,
+// with q1 a = q2 b (the slopes match) and a^2 q1 (1 + q1 / q2) = 2 d T.
+void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V3<double>>& lateral) {
+  const std::vector<V3<double>> wall = lateral;
+  const int n = static_cast<int>(nodes.size());
+  for (int i = 1; i + 1 < n; ++i) {
+    const WallSpan &above = nodes[i], &below = nodes[i + 1];
+    if (!above.touching || !below.touching) continue;
+    const V3<double> across = sub(wall[i + 1], wall[i]);
+    const double gap = norm3(across);
+    // A jump of more than 60 degrees round the wall.
+    if (!(gap > std::min(norm3(wall[i]), norm3(wall[i + 1])))) continue;
+    const double t = 0.5 * (above.tension + below.tension);
+    const double s0 = 0.5 * (above.md + below.md);  // the jump, between the two nodes
+    // The node nearest md on the given wall and its load (0 if off it, or on another).
+    const auto load_at = [&](double md, const V3<double>& side) {
+      int k = 1;
+      while (k + 1 < n && std::abs(nodes[k + 1].md - md) < std::abs(nodes[k].md - md)) ++k;
+      const bool same_wall = nodes[k].touching && dot(wall[k], side) > 0.5 * norm3(wall[k]) * norm3(side);
+      return same_wall ? nodes[k].load : 0.0;
+    };
+    // The load on each side: the largest of the three nodes beyond the jump's two, on the
+    // same wall (the nodes at the jump take part of the change of curvature only).
+    const auto side_load = [&](int from, int step, const V3<double>& side) {
+      double q = 0.0;
+      for (int k = from, c = 0; c < 3 && k >= 1 && k < n; k += step, ++c) {
+        const bool same_wall = nodes[k].touching && dot(wall[k], side) > 0.5 * norm3(wall[k]) * norm3(side);
+        if (same_wall) q = std::max(q, nodes[k].load);
+      }
+      return q;
+    };
+    const double q1 = side_load(i - 1, -1, wall[i]), q2 = side_load(i + 2, 1, wall[i + 1]);
+    bool ok = q1 > 0.0 && q2 > 0.0 && t > 0.0;
+    const double a = ok ? std::sqrt(2.0 * gap * t / (q1 * (1.0 + q1 / q2))) : 0.0, b = ok ? q1 * a / q2 : 0.0;
+    // Where the loads at the span's ends are not within a factor 2 of those (a string that
+    // crosses the hole slowly, as its tension's pull into a curve falls below its weight),
+    // the cable is not the string's shape, and the jump is kept.
+    const auto near = [](double q, double ref) { return q > 0.5 * ref && q < 2.0 * ref; };
+    ok = ok && near(load_at(s0 - a, wall[i]), q1) && near(load_at(s0 + b, wall[i + 1]), q2);
+    if (!ok) continue;
+    for (int k = 1; k < n; ++k) {
+      const double s = nodes[k].md;
+      if (!(s > s0 - a && s < s0 + b)) continue;
+      const double y =
+          s < s0 ? q1 * (s - s0 + a) * (s - s0 + a) / (2.0 * t) : gap - q2 * (s0 + b - s) * (s0 + b - s) / (2.0 * t);
+      // A node within a fifth of the gap from a wall starts on it: Newton lets go of a
+      // contact more easily than it makes one (the linear step carries a node that is off
+      // the wall into it, unaware of the contact's stiffness, and the line search cuts).
+      double f = std::clamp(y / gap, 0.0, 1.0);
+      if (f < 0.2) f = 0.0;
+      if (f > 0.8) f = 1.0;
+      lateral[k] = add(wall[i], scale(f, across));
+    }
+  }
+}
+
 }  // namespace
 
 double wall_offset(const ContactLaw& law, double normal_force, double contact_radius, double hole_diameter,
@@ -199,12 +271,17 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
     set_initial_from_static(model, st, x);
     return "";
   }
+  std::vector<WallSpan> wall(nb + 1);
   int j = 0;  // the chain node at or above md s (s grows with i)
   for (int i = 1; i <= nb; ++i) {
     const double md = model.node_md[i] + st.stretch[i];
     while (j < nb && model.node_md[j + 1] <= md) ++j;
     const ChainContact cc = chain_contact_at(chain.nodes, model.node_md, j, md);
+    wall[i].md = md;
+    wall[i].tension = chain.nodes[i].tension;
     if (!(cc.normal_force > 0.0)) continue;
+    wall[i].touching = true;
+    wall[i].load = cc.normal_force / std::max(chain.nodes[i].tributary_length, 1e-3);
     ContactPlace place;
     place.md = md;
     place.hole_section = static_cast<int>(c.hole_index_at(md));
@@ -213,6 +290,7 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
                                  c.hole[place.hole_section].diameter, place);
     for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * cc.direction[k];
   }
+  cross_the_hole_as_a_cable(wall, st.lateral);
   set_initial_from_static(model, st, x);
   return "";
 }

@@ -13,6 +13,9 @@
 //   chain solves on the unstretched string, so its contact is taken at md s_i (between its
 //   nodes), not at node i's nominal md: on erd-10km's trip out the two are 8.8 m apart at
 //   the doglegs of md 9700, and the start's nodes crossed the hole there two beams late;
+// - where the chain's contact jumps across the hole between two nodes (the end of a build
+//   in tension), the nodes between start on the cable that crosses the gap under the
+//   tension and the lateral loads on either side (cross_the_hole_as_a_cable in the source);
 // - each frame along the hole tangent at its node, spun by the chain's twist;
 // - node 2's elastic rotation the turn of the tangent over the beam, minus the part the
 //   connection takes (the connection stands for a piece l_c of beam, README "Connections"),

@@ -130,5 +130,67 @@ TEST(MultibodyStaticStart, NodesStartOnTheSideOfTheHoleTheyRestOn) {
   EXPECT_LT(worst, 30.0) << "degrees, at md " << worst_md << " m; stretch " << stretch_at_turn << " m";
 }
 
+// Pulled out of a long hold through the end of a build: above the station at md 1260 the
+// tension presses the string on the inside of the curve, below it its weight on the low
+// side.
+const char* kBuildEndCase = R"(
+name: end of a build
+well:
+  survey:
+    stations: [[0, 0, 0], [300, 0, 0], [1260, 80, 0], [3300, 80, 0]]
+  hole:
+    - {name: open hole, to_md: 3300, diameter: 0.2159, friction: 0.3}
+fluid: {density: 1100}
+string:
+  - {name: collars, length: 60, od: 0.1651, id: 0.0714, joint_length: 9.1}
+  - {name: drill pipe, length: fill, od: 0.1016, id: 0.0883, linear_mass: 17.9, tool_joint_od: 0.1334, joint_length: 9.41}
+operations:
+  - {name: trip out, type: trip_out, speed: "0.3 m/s"}
+)";
+
+// The string crosses the hole there on a free span; the start's nodes sit on the cable
+// that crosses it, each within a quarter of the gap of where it comes to rest (measured
+// 7.6 mm of the 82.5 mm; the chain's walls alone: 26 mm at the jump).
+TEST(MultibodyStaticStart, TheStringCrossesTheHoleWhereABuildEnds) {
+  Plugins plugins;
+  ModelOptions opt;
+  opt.beams_per_joint = 2;
+  auto t = testing::make_model(kBuildEndCase, opt, plugins);
+  const MultibodyModel& m = t->model;
+  AlignedVector x = m.initial_state;
+  ASSERT_EQ(start_from_static_chain(t->kase, t->kase.operations[0], t->source, m, 2, plugins.friction(),
+                                    &plugins.contact(), x),
+            "");
+  AlignedVector rest = x;
+  SystemAssembly sys(m, 1);
+  auto solver = make_eigen_sparse_solver();
+  const StaticNewtonReport rep = solve_static(sys, *solver, rest, StaticNewtonOptions{});
+  ASSERT_TRUE(rep.converged) << rep.message;
+  const auto offset = [&](const AlignedVector& q, int i) {
+    const int o = m.offsets[i];
+    const Vec3 p{q[o], q[o + 1], q[o + 2]};
+    const WellPoint wp = m.env.well->at(m.env.well->nearest_md(p, m.node_md[i]));
+    V3<double> d{};
+    for (int k = 0; k < 3; ++k) d[k] = q[o + k] - wp.position[k];
+    const double along = d[0] * wp.tangent[0] + d[1] * wp.tangent[1] + d[2] * wp.tangent[2];
+    for (int k = 0; k < 3; ++k) d[k] -= along * wp.tangent[k];
+    return d;
+  };
+  double worst = 0.0, worst_md = 0.0, free_span = 0.0;
+  const double gap = 0.2159 - 0.1334;  // m: wall to wall at the tool joints
+  for (int i = 1; i < m.beam_count(); ++i) {
+    if (m.node_md[i] < 1200.0 || m.node_md[i] > 1340.0) continue;
+    const V3<double> a = offset(x, i), b = offset(rest, i);
+    if (norm3(b) < 0.5 * (0.5 * gap)) free_span += m.beams[i].length();
+    const double e = norm3(sub(a, b));
+    if (e > worst) {
+      worst = e;
+      worst_md = m.node_md[i];
+    }
+  }
+  ASSERT_GT(free_span, 5.0);  // m: at rest the string crosses the hole (the test needs it)
+  EXPECT_LT(worst, 0.25 * gap) << "m, at md " << worst_md << " m; free span " << free_span << " m";
+}
+
 }  // namespace
 }  // namespace tdsim::multibody
