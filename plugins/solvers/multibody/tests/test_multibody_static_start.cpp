@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "consistent_update.h"
 #include "eigen_sparse_solver.h"
 #include "multibody_test_support.h"
 #include "static_newton.h"
@@ -82,8 +81,8 @@ operations:
   - {name: trip out, type: trip_out, speed: "0.3 m/s"}
 )";
 
-// The direction of node i's offset from the hole axis (frame origins), unit.
-V3<double> lateral_direction(const MultibodyModel& m, const AlignedVector& x, int i) {
+// Node i's offset from the hole axis (frame origins), normal to it.
+V3<double> lateral_offset(const MultibodyModel& m, const AlignedVector& x, int i) {
   const int o = m.offsets[i];
   const Vec3 p{x[o], x[o + 1], x[o + 2]};
   const WellPoint wp = m.env.well->at(m.env.well->nearest_md(p, m.node_md[i]));
@@ -91,7 +90,31 @@ V3<double> lateral_direction(const MultibodyModel& m, const AlignedVector& x, in
   for (int k = 0; k < 3; ++k) d[k] = x[o + k] - wp.position[k];
   const double along = d[0] * wp.tangent[0] + d[1] * wp.tangent[1] + d[2] * wp.tangent[2];
   for (int k = 0; k < 3; ++k) d[k] -= along * wp.tangent[k];
-  return scale(1.0 / norm3(d), d);
+  return d;
+}
+
+// The case's model (2 beams per joint), its three-step start and the static equilibrium
+// that static-newton finds from it.
+struct StartAndRest {
+  std::unique_ptr<testing::TestModel> t;
+  AlignedVector start, rest;
+};
+StartAndRest start_and_rest(const char* yaml, const Plugins& plugins) {
+  StartAndRest r;
+  ModelOptions opt;
+  opt.beams_per_joint = 2;
+  r.t = testing::make_model(yaml, opt, plugins);
+  const MultibodyModel& m = r.t->model;
+  r.start = m.initial_state;
+  EXPECT_EQ(start_from_static_chain(r.t->kase, r.t->kase.operations[0], r.t->source, m, 2, plugins.friction(),
+                                    &plugins.contact(), r.start),
+            "");
+  r.rest = r.start;
+  SystemAssembly sys(m, 1);
+  auto solver = make_eigen_sparse_solver();
+  const StaticNewtonReport rep = solve_static(sys, *solver, r.rest, StaticNewtonOptions{});
+  EXPECT_TRUE(rep.converged) << rep.message;
+  return r;
 }
 
 // Where the string crosses from the low side to the inside of the turn, the start puts
@@ -100,26 +123,17 @@ V3<double> lateral_direction(const MultibodyModel& m, const AlignedVector& x, in
 // late and a node started 50-60 degrees round the wall from its place at rest.)
 TEST(MultibodyStaticStart, NodesStartOnTheSideOfTheHoleTheyRestOn) {
   Plugins plugins;
-  ModelOptions opt;
-  opt.beams_per_joint = 2;
-  auto t = testing::make_model(kStretchCase, opt, plugins);
-  const MultibodyModel& m = t->model;
-  AlignedVector x = m.initial_state;
-  ASSERT_EQ(start_from_static_chain(t->kase, t->kase.operations[0], t->source, m, 2, plugins.friction(),
-                                    &plugins.contact(), x),
-            "");
-  AlignedVector rest = x;
-  SystemAssembly sys(m, 1);
-  auto solver = make_eigen_sparse_solver();
-  const StaticNewtonReport rep = solve_static(sys, *solver, rest, StaticNewtonOptions{});
-  ASSERT_TRUE(rep.converged) << rep.message;
+  const StartAndRest r = start_and_rest(kStretchCase, plugins);
+  const MultibodyModel& m = r.t->model;
+  const AlignedVector &x = r.start, &rest = r.rest;
   double stretch_at_turn = 0.0, worst = 0.0, worst_md = 0.0;
   for (int i = 1; i < m.beam_count(); ++i) {
     if (m.node_md[i] < 1150.0 || m.node_md[i] > 1320.0) continue;
     const int o = m.offsets[i];
     const Vec3 p{rest[o], rest[o + 1], rest[o + 2]};
     stretch_at_turn = std::max(stretch_at_turn, m.env.well->nearest_md(p, m.node_md[i]) - m.node_md[i]);
-    const double c = std::clamp(dot(lateral_direction(m, x, i), lateral_direction(m, rest, i)), -1.0, 1.0);
+    const V3<double> a = lateral_offset(m, x, i), b = lateral_offset(m, rest, i);
+    const double c = std::clamp(dot(a, b) / (norm3(a) * norm3(b)), -1.0, 1.0);
     const double angle = std::acos(c) * 180.0 / M_PI;
     if (angle > worst) {
       worst = angle;
@@ -153,34 +167,13 @@ operations:
 // 7.6 mm of the 82.5 mm; the chain's walls alone: 26 mm at the jump).
 TEST(MultibodyStaticStart, TheStringCrossesTheHoleWhereABuildEnds) {
   Plugins plugins;
-  ModelOptions opt;
-  opt.beams_per_joint = 2;
-  auto t = testing::make_model(kBuildEndCase, opt, plugins);
-  const MultibodyModel& m = t->model;
-  AlignedVector x = m.initial_state;
-  ASSERT_EQ(start_from_static_chain(t->kase, t->kase.operations[0], t->source, m, 2, plugins.friction(),
-                                    &plugins.contact(), x),
-            "");
-  AlignedVector rest = x;
-  SystemAssembly sys(m, 1);
-  auto solver = make_eigen_sparse_solver();
-  const StaticNewtonReport rep = solve_static(sys, *solver, rest, StaticNewtonOptions{});
-  ASSERT_TRUE(rep.converged) << rep.message;
-  const auto offset = [&](const AlignedVector& q, int i) {
-    const int o = m.offsets[i];
-    const Vec3 p{q[o], q[o + 1], q[o + 2]};
-    const WellPoint wp = m.env.well->at(m.env.well->nearest_md(p, m.node_md[i]));
-    V3<double> d{};
-    for (int k = 0; k < 3; ++k) d[k] = q[o + k] - wp.position[k];
-    const double along = d[0] * wp.tangent[0] + d[1] * wp.tangent[1] + d[2] * wp.tangent[2];
-    for (int k = 0; k < 3; ++k) d[k] -= along * wp.tangent[k];
-    return d;
-  };
+  const StartAndRest r = start_and_rest(kBuildEndCase, plugins);
+  const MultibodyModel& m = r.t->model;
   double worst = 0.0, worst_md = 0.0, free_span = 0.0;
   const double gap = 0.2159 - 0.1334;  // m: wall to wall at the tool joints
   for (int i = 1; i < m.beam_count(); ++i) {
     if (m.node_md[i] < 1200.0 || m.node_md[i] > 1340.0) continue;
-    const V3<double> a = offset(x, i), b = offset(rest, i);
+    const V3<double> a = lateral_offset(m, r.start, i), b = lateral_offset(m, r.rest, i);
     if (norm3(b) < 0.5 * (0.5 * gap)) free_span += m.beams[i].length();
     const double e = norm3(sub(a, b));
     if (e > worst) {
