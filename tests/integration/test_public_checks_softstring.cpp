@@ -48,8 +48,10 @@ double last_row_value(const fs::path& csv, const std::string& column) {
 }
 
 // Runs the program on one check case; returns the output folder.
-fs::path run_case(const std::string& name) {
-  const fs::path out = fs::path(TDSIM_TEST_BINARY_DIR) / "public-checks-softstring" / name;
+// tag: the test's own folder (ctest runs the tests of one case in parallel, and one
+// test's remove_all would take the other's output from under it).
+fs::path run_case(const std::string& name, const std::string& tag) {
+  const fs::path out = fs::path(TDSIM_TEST_BINARY_DIR) / "public-checks-softstring" / (name + "-" + tag);
   fs::remove_all(out);
   const std::string command = std::string("\"") + TDSIM_PROGRAM + "\" run \"" + (kChecks / (name + ".yaml")).string() +
                               "\" --engine softstring --out \"" + out.string() + "\" --quiet";
@@ -72,7 +74,7 @@ TEST_P(PublicChecksSoftstring, SummaryMatchesExpected) {
   const std::string name = GetParam();
   const json expected = read_json(kChecks / "expected.json");
   ASSERT_TRUE(expected.contains(name)) << name << " has no expected values";
-  const fs::path out = run_case(name);
+  const fs::path out = run_case(name, "summary");
   const json summary = read_json(out / "summary.json");
 
   int compared = 0;
@@ -107,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Checks, PublicChecksSoftstring, ::testing::ValuesIn(che
 // in a vertical soft string) and stretch w L^2 / (2 EA) at the bit (no WOB either way).
 TEST(PublicChecksSoftstringVertical, TwistAndStretchAtTheBit) {
   const json closed = read_json(kChecks / "expected.json").at("vertical").at("closed_form");
-  const fs::path out = run_case("vertical");
+  const fs::path out = run_case("vertical", "closed-form");
   const double twist = closed.at("twist_at_bit_rad").get<double>();
   const double stretch = closed.at("stretch_at_bit_m").get<double>();
 

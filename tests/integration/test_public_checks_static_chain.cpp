@@ -37,8 +37,10 @@ const fs::path kChecks = fs::path(TDSIM_TEST_DATA) / "checks";
 
 // Header and rows of a CSV.
 
-fs::path run_case(const std::string& name) {
-  const fs::path out = fs::path(TDSIM_TEST_BINARY_DIR) / "public-checks-static-chain" / name;
+// tag: the test's own folder (ctest runs the tests of one case in parallel, and one
+// test's remove_all would take the other's output from under it).
+fs::path run_case(const std::string& name, const std::string& tag) {
+  const fs::path out = fs::path(TDSIM_TEST_BINARY_DIR) / "public-checks-static-chain" / (name + "-" + tag);
   fs::remove_all(out);
   const std::string command = std::string("\"") + TDSIM_PROGRAM + "\" run \"" + (kChecks / (name + ".yaml")).string() +
                               "\" --engine static-chain --out \"" + out.string() + "\" --quiet";
@@ -52,7 +54,7 @@ class PublicChecksStaticChain : public ::testing::TestWithParam<std::string> {};
 TEST_P(PublicChecksStaticChain, SummaryMatchesExpected) {
   const std::string name = GetParam();
   const json expected = read_json(kChecks / "expected.json").at(name);
-  const fs::path out = run_case(name);
+  const fs::path out = run_case(name, "summary");
   const json summary = read_json(out / "summary.json");
   std::size_t seen = 0;
   for (const auto& r : summary.at("results")) {
@@ -88,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(Checks, PublicChecksStaticChain,
 // vertical: twist TOB L / (GJ) and stretch w L^2 / (2 EA) at the bit, from the profile.
 TEST(PublicChecksStaticChainVertical, TwistAndStretchAtTheBit) {
   const json closed = read_json(kChecks / "expected.json").at("vertical").at("closed_form");
-  const fs::path out = run_case("vertical");
+  const fs::path out = run_case("vertical", "closed-form");
   const Table t = read_csv(out / (slug("rotary drilling") + ".static-chain.csv"));
   ASSERT_FALSE(t.rows.empty());
   const double twist = std::stod(t.rows.back().at(t.column("twist_rad")));
