@@ -33,16 +33,17 @@ void tilt_to(const M3<double>& a_ref, const V3<double>& d, double* q) {
   q[3] = std::atan2(-db[1], db[2]);
 }
 
+struct ChainContact {
+  double normal_force = 0.0;
+  V3<double> direction{};  // unit
+};
+
 // The chain's contact at md s between its nodes j and j + 1 (nominal md; s past the last
 // node: the last node's). The chain's geometry is the unstretched string's: its node j
 // feels the hole at md_j, while the multibody node it stands for sits at md_j + stretch,
 // metres further down on a long string in tension (8.8 m at md 9700 of erd-10km's trip
 // out). Taking the chain's contact at the node's own md instead puts the start's contact
 // pattern where the hole's doglegs are.
-struct ChainContact {
-  double normal_force = 0.0;
-  V3<double> direction{};  // unit
-};
 
 ChainContact chain_contact_at(const std::vector<static_chain::NodeState>& nodes, const AlignedVector& node_md, int j,
                               double s) {
@@ -98,6 +99,11 @@ struct WallSpan {
 void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V3<double>>& lateral) {
   const std::vector<V3<double>> wall = lateral;
   const int n = static_cast<int>(nodes.size());
+  // Node k's load if the chain presses it on the same wall as side (within 60 degrees), else 0.
+  const auto load_on = [&](int k, const V3<double>& side) {
+    const bool same_wall = nodes[k].touching && dot(wall[k], side) > 0.5 * norm3(wall[k]) * norm3(side);
+    return same_wall ? nodes[k].load : 0.0;
+  };
   for (int i = 1; i + 1 < n; ++i) {
     const WallSpan &above = nodes[i], &below = nodes[i + 1];
     if (!above.touching || !below.touching) continue;
@@ -107,22 +113,18 @@ void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V
     if (!(gap > std::min(norm3(wall[i]), norm3(wall[i + 1])))) continue;
     const double t = 0.5 * (above.tension + below.tension);
     const double s0 = 0.5 * (above.md + below.md);  // the jump, between the two nodes
-    // The node nearest md on the given wall and its load (0 if off it, or on another).
-    const auto load_at = [&](double md, const V3<double>& side) {
-      int k = 1;
-      while (k + 1 < n && std::abs(nodes[k + 1].md - md) < std::abs(nodes[k].md - md)) ++k;
-      const bool same_wall = nodes[k].touching && dot(wall[k], side) > 0.5 * norm3(wall[k]) * norm3(side);
-      return same_wall ? nodes[k].load : 0.0;
-    };
     // The load on each side: the largest of the three nodes beyond the jump's two, on the
     // same wall (the nodes at the jump take part of the change of curvature only).
     const auto side_load = [&](int from, int step, const V3<double>& side) {
       double q = 0.0;
-      for (int k = from, c = 0; c < 3 && k >= 1 && k < n; k += step, ++c) {
-        const bool same_wall = nodes[k].touching && dot(wall[k], side) > 0.5 * norm3(wall[k]) * norm3(side);
-        if (same_wall) q = std::max(q, nodes[k].load);
-      }
+      for (int k = from, c = 0; c < 3 && k >= 1 && k < n; k += step, ++c) q = std::max(q, load_on(k, side));
       return q;
+    };
+    // The load of the node nearest md, on the given wall.
+    const auto load_at = [&](double md, const V3<double>& side) {
+      int k = 1;
+      while (k + 1 < n && std::abs(nodes[k + 1].md - md) < std::abs(nodes[k].md - md)) ++k;
+      return load_on(k, side);
     };
     const double q1 = side_load(i - 1, -1, wall[i]), q2 = side_load(i + 2, 1, wall[i + 1]);
     bool ok = q1 > 0.0 && q2 > 0.0 && t > 0.0;
@@ -271,17 +273,17 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
     set_initial_from_static(model, st, x);
     return "";
   }
-  std::vector<WallSpan> wall(nb + 1);
+  std::vector<WallSpan> spans(nb + 1);
   int j = 0;  // the chain node at or above md s (s grows with i)
   for (int i = 1; i <= nb; ++i) {
     const double md = model.node_md[i] + st.stretch[i];
     while (j < nb && model.node_md[j + 1] <= md) ++j;
     const ChainContact cc = chain_contact_at(chain.nodes, model.node_md, j, md);
-    wall[i].md = md;
-    wall[i].tension = chain.nodes[i].tension;
+    spans[i].md = md;
+    spans[i].tension = chain.nodes[i].tension;
     if (!(cc.normal_force > 0.0)) continue;
-    wall[i].touching = true;
-    wall[i].load = cc.normal_force / std::max(chain.nodes[i].tributary_length, 1e-3);
+    spans[i].touching = true;
+    spans[i].load = cc.normal_force / std::max(chain.nodes[i].tributary_length, 1e-3);
     ContactPlace place;
     place.md = md;
     place.hole_section = static_cast<int>(c.hole_index_at(md));
@@ -290,7 +292,7 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
                                  c.hole[place.hole_section].diameter, place);
     for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * cc.direction[k];
   }
-  cross_the_hole_as_a_cable(wall, st.lateral);
+  cross_the_hole_as_a_cable(spans, st.lateral);
   set_initial_from_static(model, st, x);
   return "";
 }
