@@ -67,6 +67,7 @@ if(TDSIM_BUILD_TESTS)
       tests/test_multibody_engine.cpp
       tests/test_multibody_consistent_update.cpp
       tests/test_multibody_static_start.cpp
+      tests/test_multibody_static_newton.cpp
       tests/test_multibody_block_solver.cpp
       tests/test_multibody_stability.cpp
       tests/test_multibody_buckling.cpp

@@ -2,6 +2,7 @@
 #include "aligned_vector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -14,6 +15,22 @@ double norm2(const AlignedVector& r) {
   double s = 0.0;
   for (double v : r) s += v * v;
   return std::sqrt(s);
+}
+
+// The largest step of a frame origin in dx.
+double max_translation_of(const MultibodyModel& m, const AlignedVector& dx) {
+  double t = 0.0;
+  for (int b = 0; b < m.beam_count(); ++b)
+    for (int k = 0; k < 3; ++k) t = std::max(t, std::abs(dx[m.offsets[b] + k]));
+  return t;
+}
+
+// A node on the wall in the last evaluation of sys that was not in `before`.
+bool closed_a_contact(const SystemAssembly& sys, const std::vector<WallContact>& before) {
+  const std::vector<WallContact> now = wall_contacts(sys);
+  return std::any_of(now.begin(), now.end(), [&](const WallContact& c) {
+    return std::none_of(before.begin(), before.end(), [&](const WallContact& b) { return b.node == c.node; });
+  });
 }
 }  // namespace
 
@@ -42,16 +59,46 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
   // than max_translation is shortened first: where contacts open and close a long step
   // throws nodes through the wall.
   double lambda = opt.initial_lambda;
+  // The spins' pseudo-inertia (StaticNewtonOptions::spin_pseudo_inertia), per unit lambda.
+  std::vector<double> spin_inertia(n, 0.0);
+  if (opt.spin_pseudo_inertia)
+    for (int b = 1; b < m.beam_count(); ++b) {
+      const double L = m.beams[b].length();
+      spin_inertia[m.offsets[b] + 5] = m.beams[b].mass() * L * L / 12.0;
+    }
+  std::vector<double> diagonal(n, 0.0);
+  // R and the Newton matrix K + lambda M at `at`.
+  auto evaluate_newton_matrix = [&](const AlignedVector& at) {
+    sys.evaluate(at.data(), zero.data(), zero.data(), true, lambda, 0.0, 1.0);
+    if (lambda > 0.0 && opt.spin_pseudo_inertia) {
+      for (int i = 0; i < n; ++i) diagonal[i] = lambda * spin_inertia[i];
+      sys.add_to_diagonal(diagonal);
+    }
+  };
+  AlignedVector watch_dx(n), watch_trial(n);
+  // The held top's reaction at the last accepted point and its change over that step: the
+  // residual's largest component does not see an error of the twist (or stretch) spread
+  // over the whole string, which the top's reaction sums (StaticNewtonOptions::
+  // reaction_tolerance).
+  std::array<double, 6> top{};
+  double top_change = HUGE_VAL;
+  bool moved = true, refused_below_tolerance = false;
   double best = HUGE_VAL;
   int best_iteration = 0;
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (lambda < opt.lambda_floor) lambda = 0.0;
-    sys.evaluate(x.data(), zero.data(), zero.data(), true, lambda, 0.0, 1.0);
+    evaluate_newton_matrix(x);
     rep.residual = static_residual(sys);
     rep.iterations = it;
     rep.history.push_back({static_cast<double>(it), 0.0, rep.residual});
     if (!std::isfinite(rep.residual)) break;
-    if (rep.residual < opt.residual_tolerance) {
+    if (moved) {
+      top_change = 0.0;
+      for (int k = 0; k < 6; ++k) top_change = std::max(top_change, std::abs(sys.top_reaction()[k] - top[k]));
+      top = sys.top_reaction();
+      moved = false;
+    }
+    if (rep.residual < opt.residual_tolerance && (top_change < opt.reaction_tolerance || refused_below_tolerance)) {
       rep.converged = true;
       return rep;
     }
@@ -74,9 +121,7 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
       lambda = std::max(10.0 * lambda, opt.initial_lambda);
       continue;
     }
-    double tmax = 0.0;
-    for (int b = 0; b < m.beam_count(); ++b)
-      for (int k = 0; k < 3; ++k) tmax = std::max(tmax, std::abs(dx[m.offsets[b] + k]));
+    const double tmax = max_translation_of(m, dx);
     if (!std::isfinite(tmax)) {
       lambda = std::max(10.0 * lambda, opt.initial_lambda);
       continue;
@@ -97,13 +142,38 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
         decreased = true;
         break;
       }
+      if (cut == 0 && opt.watch_closing_contacts && std::isfinite(r1) && it + 1 < opt.max_iterations &&
+          closed_a_contact(sys, wall)) {
+        ++rep.watched_steps;
+        ++it;  // the watched step's factorisation counts as an iteration
+        evaluate_newton_matrix(trial);
+        const std::vector<WallContact> trial_wall = wall_contacts(sys);
+        for (int i = 0; i < n; ++i) watch_dx[i] = -sys.residual()[i];
+        if (solver.factor(sys.values().data()) && solver.solve(watch_dx.data())) {
+          const double t = max_translation_of(m, watch_dx);
+          const double a = t > opt.max_translation ? opt.max_translation / t : 1.0;
+          ConsistentStep(m, trial_wall, trial, watch_dx, sys.threads()).apply(a, watch_trial);
+          sys.evaluate(watch_trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
+          const double r2 = norm2(sys.residual());
+          if (std::isfinite(r2) && r2 <= (1.0 - 1e-4) * r0) {
+            ++rep.watched_kept;
+            trial.swap(watch_trial);
+            decreased = true;
+            break;
+          }
+        }
+      }
       alpha *= 0.5;
     }
     if (!decreased) {  // no decrease along this direction: a shorter pseudo time step
+      // (below the tolerance: |R| is at its roundoff floor and no step can tell better)
+      refused_below_tolerance = rep.residual < opt.residual_tolerance;
       lambda = std::max(10.0 * lambda, 1.0);
       continue;
     }
     x.swap(trial);
+    moved = true;
+    refused_below_tolerance = false;
     // A full step: towards plain Newton. A cut one: the linear model was poor over that
     // step, so the pseudo time step shrinks (lambda doubled, at least lambda_floor), as a
     // trust region would. Kept there, lambda 0 lets plain Newton retry directions the

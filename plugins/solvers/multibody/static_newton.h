@@ -20,9 +20,14 @@ namespace tdsim::multibody {
 struct StaticNewtonOptions {
   int max_iterations = 300;
   double residual_tolerance = 1.0;  // N (static_residual)
-  double max_translation = 0.01;    // m per iteration, step limit of any frame origin
-  double initial_lambda = 1e2;      // 1/s2: weight of the mass matrix in the first steps
-  double lambda_decrease = 0.1;     // lambda shrinks by this after a full step (grows x2 after a cut one)
+  // N, N*m: and the last step changed the held top's reaction (force, generalised moment)
+  // by less than this. The residual's largest component misses a twist error spread over
+  // the string: erd-10km rotating off bottom stood at 0.74 N with the surface torque
+  // 0.66 % (174 N*m) above the 26,299.92 N*m one more step gives.
+  double reaction_tolerance = 1.0;
+  double max_translation = 0.01;  // m per iteration, step limit of any frame origin
+  double initial_lambda = 1e2;    // 1/s2: weight of the mass matrix in the first steps
+  double lambda_decrease = 0.1;   // lambda shrinks by this after a full step (grows x2 after a cut one)
   // 1/s2: below it lambda is 0 (plain Newton). Well below omega^2 of the string's lowest
   // axial and torsional modes (0.1-1 s^-2 for 10-20 km): at 1.0 the damped steps
   // converged by a factor ~0.9 per step on a 15 km string.
@@ -32,12 +37,25 @@ struct StaticNewtonOptions {
   // that buckles: the plain solve sits at a kink of |R| for ever; the stability analysis
   // and the descent solve go on from there).
   int stall_iterations = 40;
-  // (max_iterations counts the factorisations, refused steps too)
+  // (max_iterations counts the factorisations, refused steps and watched ones too)
+  // The pseudo-transient term gives every frame's spin the rotary inertia of the beam about
+  // a transverse axis (m L^2 / 12) instead of its polar one (m r^2, 1e-3 of it): the whole
+  // string's torsion is soft (GJ / L), so without it the damped steps spun a long string's
+  // frames by radians to tens of radians at once while its tilts moved by millimetres.
+  bool spin_pseudo_inertia = true;
+  // A full step that raises |R| and puts a node on the wall that was off it is watched:
+  // one Newton step from the trial point, with its own matrix (which has that contact's
+  // stiffness), is taken and kept if it ends below |R| at x; otherwise the line search
+  // halves the first step as before. (The matrix at x has no stiffness for an open contact,
+  // so halving alone crept towards the wall over several iterations.)
+  bool watch_closing_contacts = true;
 };
 
 struct StaticNewtonReport {
   bool converged = false;
-  int iterations = 0;
+  int iterations = 0;     // factorisations
+  int watched_steps = 0;  // full steps watched (watch_closing_contacts)
+  int watched_kept = 0;   // of which the step from the trial point was kept
   double residual = 0.0;
   std::string message;
   std::vector<std::vector<double>> history;  // iteration, 0, residual

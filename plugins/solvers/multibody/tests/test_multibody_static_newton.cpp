@@ -1,0 +1,119 @@
+// Static Newton's globalisation changes the path to the equilibrium, never the
+// equilibrium: each of its parts is switched off in turn on a case where it matters, and
+// the two solves must come to the same rest, the one with it in fewer iterations.
+#include <gtest/gtest.h>
+#include "aligned_vector.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "eigen_sparse_solver.h"
+#include "multibody_test_support.h"
+#include "static_newton.h"
+#include "static_start.h"
+
+namespace tdsim::multibody {
+namespace {
+
+using testing::Plugins;
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Rest {
+  StaticNewtonReport report;
+  double hook_load = 0.0, torque = 0.0;  // N, N*m: the held top's reactions
+};
+
+// The three-step start of operation `op` of the case, solved by static Newton with `opt`.
+Rest solve_from_start(const std::string& yaml, int op, const StaticNewtonOptions& opt, const Plugins& plugins) {
+  auto t = testing::make_model(yaml, ModelOptions{}, plugins, op);
+  const MultibodyModel& m = t->model;
+  AlignedVector x = m.initial_state;
+  EXPECT_EQ(start_from_static_chain(t->kase, t->kase.operations[op], t->source, m, 1, plugins.friction(),
+                                    &plugins.contact(), x),
+            "");
+  SystemAssembly sys(m, 1);
+  auto solver = make_eigen_sparse_solver();
+  Rest r;
+  r.report = solve_static(sys, *solver, x, opt);
+  const AlignedVector zero(m.size(), 0.0);
+  sys.evaluate(x.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
+  r.hook_load =
+      std::sqrt(sys.top_reaction()[0] * sys.top_reaction()[0] + sys.top_reaction()[1] * sys.top_reaction()[1] +
+                sys.top_reaction()[2] * sys.top_reaction()[2]);
+  r.torque = std::abs(sys.top_reaction()[5]);
+  return r;
+}
+
+void expect_same_rest(const Rest& a, const Rest& b) {
+  ASSERT_TRUE(a.report.converged) << a.report.message;
+  ASSERT_TRUE(b.report.converged) << b.report.message;
+  EXPECT_NEAR(a.hook_load, b.hook_load, 1e-5 * b.hook_load);
+  EXPECT_NEAR(a.torque, b.torque, 1e-4 * b.torque);
+}
+
+// s-well's rotary drilling: the full step of the second iteration puts a node at the
+// build on the wall, which the matrix at the point before it has no stiffness for.
+// Halving crept towards the wall (15 iterations); the step from the trial point, with
+// that contact in its matrix, goes on from there (8).
+TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
+  Plugins plugins;
+  const std::string yaml = file_text(std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml");
+  const int op = 3;  // rotary drilling
+  StaticNewtonOptions with, without;
+  without.watch_closing_contacts = false;
+  const Rest a = solve_from_start(yaml, op, with, plugins);
+  const Rest b = solve_from_start(yaml, op, without, plugins);
+  expect_same_rest(a, b);
+  EXPECT_GE(a.report.watched_kept, 1);
+  EXPECT_EQ(b.report.watched_steps, 0);
+  EXPECT_LT(a.report.iterations, b.report.iterations);
+}
+
+// erd-10km rotating off bottom: the string turns against friction, so Newton must find
+// the twist of 10 km of string (GJ / L about 100 N*m/rad) while its nodes move by
+// millimetres. With the spins' pseudo-inertia only as large as their polar one, the damped
+// steps spun the frames by radians and the line search cut them (8 iterations); with the
+// tilts' (m L^2 / 12): 7.
+TEST(MultibodyStaticNewton, TheSpinsAreDampedLikeTheTilts) {
+  Plugins plugins;
+  const std::string yaml = file_text(std::string(TDSIM_SHARE_DIR) + "/cases/erd-10km.yaml");
+  const int op = 1;  // rotating off bottom
+  StaticNewtonOptions with, without;
+  without.spin_pseudo_inertia = false;
+  const Rest a = solve_from_start(yaml, op, with, plugins);
+  const Rest b = solve_from_start(yaml, op, without, plugins);
+  expect_same_rest(a, b);
+  EXPECT_LT(a.report.iterations, b.report.iterations);
+}
+
+// The same solve, judged by its largest residual alone, stopped at 0.74 N with the
+// surface torque 174 N*m (0.66 %) too high: a twist error spread over 2189 beams is a
+// hundredth of a newton per beam. The top's reaction, which sums it, must have settled
+// too: the torque is then that of a solve run on to the residual's roundoff floor.
+TEST(MultibodyStaticNewton, TheSurfaceTorqueHasSettledWhenItStops) {
+  Plugins plugins;
+  const std::string yaml = file_text(std::string(TDSIM_SHARE_DIR) + "/cases/erd-10km.yaml");
+  const int op = 1;  // rotating off bottom
+  StaticNewtonOptions to_floor, largest_only;
+  to_floor.residual_tolerance = 1e-3;  // below the floor (0.3 N): it runs until it stalls
+  to_floor.stall_iterations = 10;
+  largest_only.reaction_tolerance = HUGE_VAL;
+  const Rest a = solve_from_start(yaml, op, StaticNewtonOptions{}, plugins);
+  const Rest floor = solve_from_start(yaml, op, to_floor, plugins);
+  const Rest b = solve_from_start(yaml, op, largest_only, plugins);
+  ASSERT_TRUE(a.report.converged) << a.report.message;
+  EXPECT_GT(floor.report.iterations, a.report.iterations);
+  EXPECT_NEAR(a.torque, floor.torque, 1e-6 * floor.torque);
+  EXPECT_NEAR(a.hook_load, floor.hook_load, 1e-6 * floor.hook_load);
+  EXPECT_GT(std::abs(b.torque - floor.torque), 1e-3 * floor.torque);  // what it guards against
+}
+
+}  // namespace
+}  // namespace tdsim::multibody
