@@ -58,22 +58,30 @@ void expect_same_rest(const Rest& a, const Rest& b) {
   EXPECT_NEAR(a.torque, b.torque, 1e-4 * b.torque);
 }
 
+// Operation op of the case in `file` solved with the default options and with one part
+// of the globalisation switched off.
+struct WithAndWithout {
+  Rest with, without;
+};
+WithAndWithout with_and_without(const std::string& file, int op, void (*switch_off)(StaticNewtonOptions&)) {
+  Plugins plugins;
+  const std::string yaml = file_text(file);
+  StaticNewtonOptions off;
+  switch_off(off);
+  return {solve_from_start(yaml, op, StaticNewtonOptions{}, plugins), solve_from_start(yaml, op, off, plugins)};
+}
+
 // s-well's rotary drilling: the full step of the second iteration puts a node at the
 // build on the wall, which the matrix at the point before it has no stiffness for.
 // Halving crept towards the wall (15 iterations); the step from the trial point, with
 // that contact in its matrix, goes on from there (8).
 TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
-  Plugins plugins;
-  const std::string yaml = file_text(std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml");
-  const int op = 3;  // rotary drilling
-  StaticNewtonOptions with, without;
-  without.watch_closing_contacts = false;
-  const Rest a = solve_from_start(yaml, op, with, plugins);
-  const Rest b = solve_from_start(yaml, op, without, plugins);
-  expect_same_rest(a, b);
-  EXPECT_GE(a.report.watched_kept, 1);
-  EXPECT_EQ(b.report.watched_steps, 0);
-  EXPECT_LT(a.report.iterations, b.report.iterations);
+  const WithAndWithout r = with_and_without(std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml", 3,  // rotary drilling
+                                            [](StaticNewtonOptions& o) { o.watch_closing_contacts = false; });
+  expect_same_rest(r.with, r.without);
+  EXPECT_GE(r.with.report.watched_kept, 1);
+  EXPECT_EQ(r.without.report.watched_steps, 0);
+  EXPECT_LT(r.with.report.iterations, r.without.report.iterations);
 }
 
 // erd-10km rotating off bottom: the string turns against friction, so Newton must find
@@ -82,15 +90,11 @@ TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
 // steps spun the frames by radians and the line search cut them (8 iterations); with the
 // tilts' (m L^2 / 12): 7.
 TEST(MultibodyStaticNewton, TheSpinsAreDampedLikeTheTilts) {
-  Plugins plugins;
-  const std::string yaml = file_text(std::string(TDSIM_SHARE_DIR) + "/cases/erd-10km.yaml");
-  const int op = 1;  // rotating off bottom
-  StaticNewtonOptions with, without;
-  without.spin_pseudo_inertia = false;
-  const Rest a = solve_from_start(yaml, op, with, plugins);
-  const Rest b = solve_from_start(yaml, op, without, plugins);
-  expect_same_rest(a, b);
-  EXPECT_LT(a.report.iterations, b.report.iterations);
+  const WithAndWithout r = with_and_without(std::string(TDSIM_SHARE_DIR) + "/cases/erd-10km.yaml",
+                                            1,  // rotating off bottom
+                                            [](StaticNewtonOptions& o) { o.spin_pseudo_inertia = false; });
+  expect_same_rest(r.with, r.without);
+  EXPECT_LT(r.with.report.iterations, r.without.report.iterations);
 }
 
 // The same solve, judged by its largest residual alone, stopped at 0.74 N with the
