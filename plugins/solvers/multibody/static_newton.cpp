@@ -138,7 +138,11 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
       step.apply(alpha, trial);
       sys.evaluate(trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
       const double r1 = norm2(sys.residual());
-      if (std::isfinite(r1) && r1 <= (1.0 - 1e-4 * alpha) * r0) {
+      // Below the tolerance |R| is near its roundoff floor and blind to an error of the
+      // twist or stretch spread over the string (reaction_tolerance): a step that keeps the
+      // residual below the tolerance is taken.
+      if (std::isfinite(r1) && (r1 <= (1.0 - 1e-4 * alpha) * r0 || (rep.residual < opt.residual_tolerance &&
+                                                                    static_residual(sys) < opt.residual_tolerance))) {
         decreased = true;
         break;
       }

@@ -22,12 +22,18 @@ struct StaticNewtonOptions {
   double residual_tolerance = 1.0;  // N (static_residual)
   // N, N*m: and the last step changed the held top's reaction (force, generalised moment)
   // by less than this. The residual's largest component misses a twist error spread over
-  // the string: erd-10km rotating off bottom stood at 0.74 N with the surface torque
-  // 0.66 % (174 N*m) above the 26,299.92 N*m one more step gives.
+  // the string: erd-10km rotating off bottom stood at 0.35 N with the surface torque
+  // 0.52 % (137 N*m) above the 26,299.92 N*m two more steps give. Below the tolerance a
+  // step is taken if it keeps the residual there, as |R| is then near its roundoff floor.
   double reaction_tolerance = 1.0;
-  double max_translation = 0.01;  // m per iteration, step limit of any frame origin
-  double initial_lambda = 1e2;    // 1/s2: weight of the mass matrix in the first steps
-  double lambda_decrease = 0.1;   // lambda shrinks by this after a full step (grows x2 after a cut one)
+  // m per iteration, step limit of any frame origin. Where a start is off by the hole's
+  // width (8 cm on erd-10km) 1 cm made Newton's first iterations crawl (20 km trip out: 6
+  // of them moving one node at md 1261 by 6 cm); 2, 3 or 4 cm take the same iterations
+  // within 1 on the length family, and a node a long step throws at the wall is watched
+  // (watch_closing_contacts).
+  double max_translation = 0.02;
+  double initial_lambda = 1e2;   // 1/s2: weight of the mass matrix in the first steps
+  double lambda_decrease = 0.1;  // lambda shrinks by this after a full step (grows x2 after a cut one)
   // 1/s2: below it lambda is 0 (plain Newton). Well below omega^2 of the string's lowest
   // axial and torsional modes (0.1-1 s^-2 for 10-20 km): at 1.0 the damped steps
   // converged by a factor ~0.9 per step on a 15 km string.

@@ -73,7 +73,7 @@ WithAndWithout with_and_without(const std::string& file, int op, void (*switch_o
 
 // s-well's rotary drilling: the full step of the second iteration puts a node at the
 // build on the wall, which the matrix at the point before it has no stiffness for.
-// Halving crept towards the wall (15 iterations); the step from the trial point, with
+// Halving crept towards the wall (12 iterations); the step from the trial point, with
 // that contact in its matrix, goes on from there (8).
 TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
   const WithAndWithout r = with_and_without(std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml", 3,  // rotary drilling
@@ -84,22 +84,22 @@ TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
   EXPECT_LT(r.with.report.iterations, r.without.report.iterations);
 }
 
-// erd-10km rotating off bottom: the string turns against friction, so Newton must find
-// the twist of 10 km of string (GJ / L about 100 N*m/rad) while its nodes move by
-// millimetres. With the spins' pseudo-inertia only as large as their polar one, the damped
-// steps spun the frames by radians and the line search cut them (8 iterations); with the
-// tilts' (m L^2 / 12): 7.
+// erd-15km rotating off bottom (the length family of tests/bench): the string turns
+// against friction, so Newton must find the twist of 15 km of string (GJ / L about 70
+// N*m/rad) while its nodes move by millimetres. With the spins' pseudo-inertia only as
+// large as their polar one, the damped steps spun the frames by radians and the line
+// search cut them (15 iterations); with the tilts' (m L^2 / 12): 8.
 TEST(MultibodyStaticNewton, TheSpinsAreDampedLikeTheTilts) {
-  const WithAndWithout r = with_and_without(std::string(TDSIM_SHARE_DIR) + "/cases/erd-10km.yaml",
+  const WithAndWithout r = with_and_without(std::string(TDSIM_TEST_DATA) + "/../bench/cases/erd-15km.yaml",
                                             1,  // rotating off bottom
                                             [](StaticNewtonOptions& o) { o.spin_pseudo_inertia = false; });
   expect_same_rest(r.with, r.without);
   EXPECT_LT(r.with.report.iterations, r.without.report.iterations);
 }
 
-// The same solve, judged by its largest residual alone, stopped at 0.74 N with the
-// surface torque 174 N*m (0.66 %) too high: a twist error spread over 2189 beams is a
-// hundredth of a newton per beam. The top's reaction, which sums it, must have settled
+// erd-10km rotating off bottom, judged by its largest residual alone, stopped at 0.35 N
+// with the surface torque 137 N*m (0.52 %) too high: a twist error spread over 2189
+// beams is a hundredth of a newton per beam. The top's reaction, which sums it, must have settled
 // too: the torque is then that of a solve run on to the residual's roundoff floor.
 TEST(MultibodyStaticNewton, TheSurfaceTorqueHasSettledWhenItStops) {
   Plugins plugins;
