@@ -75,6 +75,13 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
       sys.add_to_diagonal(diagonal);
     }
   };
+  // The Newton direction d = -(K + lambda M)^-1 R from the last matrix evaluation.
+  auto newton_direction = [&](AlignedVector& d) {
+    for (int i = 0; i < n; ++i) d[i] = -sys.residual()[i];
+    return solver.factor(sys.values().data()) && solver.solve(d.data());
+  };
+  // The fraction of a direction whose largest frame-origin step t is max_translation.
+  auto step_limit = [&](double t) { return t > opt.max_translation ? opt.max_translation / t : 1.0; };
   AlignedVector watch_dx(n), watch_trial(n);
   // The held top's reaction at the last accepted point and its change over that step: the
   // residual's largest component does not see an error of the twist (or stretch) spread
@@ -116,8 +123,7 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
     const double r0 = norm2(sys.residual());
     // The nodes on the wall at x (the line search's evaluations overwrite the contacts).
     wall = wall_contacts(sys);
-    for (int i = 0; i < n; ++i) dx[i] = -sys.residual()[i];
-    if (!solver.factor(sys.values().data()) || !solver.solve(dx.data())) {
+    if (!newton_direction(dx)) {
       lambda = std::max(10.0 * lambda, opt.initial_lambda);
       continue;
     }
@@ -126,11 +132,8 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
       lambda = std::max(10.0 * lambda, opt.initial_lambda);
       continue;
     }
-    double alpha = 1.0;
-    if (tmax > opt.max_translation) {
-      alpha = opt.max_translation / tmax;
-      lambda = std::max(2.0 * lambda, 1.0);
-    }
+    double alpha = step_limit(tmax);
+    if (alpha < 1.0) lambda = std::max(2.0 * lambda, 1.0);
     const double alpha_full = alpha;
     bool decreased = false;
     const ConsistentStep step(m, wall, x, dx, sys.threads());
@@ -152,11 +155,9 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
         ++it;  // the watched step's factorisation counts as an iteration
         evaluate_newton_matrix(trial);
         const std::vector<WallContact> trial_wall = wall_contacts(sys);
-        for (int i = 0; i < n; ++i) watch_dx[i] = -sys.residual()[i];
-        if (solver.factor(sys.values().data()) && solver.solve(watch_dx.data())) {
-          const double t = max_translation_of(m, watch_dx);
-          const double a = t > opt.max_translation ? opt.max_translation / t : 1.0;
-          ConsistentStep(m, trial_wall, trial, watch_dx, sys.threads()).apply(a, watch_trial);
+        if (newton_direction(watch_dx)) {
+          ConsistentStep(m, trial_wall, trial, watch_dx, sys.threads())
+              .apply(step_limit(max_translation_of(m, watch_dx)), watch_trial);
           sys.evaluate(watch_trial.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
           const double r2 = norm2(sys.residual());
           if (std::isfinite(r2) && r2 <= (1.0 - 1e-4) * r0) {
