@@ -25,13 +25,21 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 }  // namespace
 
+BeamElasticity::BeamElasticity(const BeamModes& modes, double stiffness_factor, double structural_damping)
+    : stiffness(stiffness_factor * modes.stiffness()), damping(structural_damping * stiffness) {}
+
+FlexibleBeam::FlexibleBeam(std::shared_ptr<const BeamModes> modes, std::shared_ptr<const BeamElasticity> elasticity,
+                           const M3<double>& a_ref, double buoyed_weight_per_length)
+    : modes_(std::move(modes)),
+      a_ref_(a_ref),
+      elastic_(std::move(elasticity)),
+      axial_stiffness_(elastic_->stiffness(2, 2)),
+      weight_per_length_(buoyed_weight_per_length) {}
+
 FlexibleBeam::FlexibleBeam(std::shared_ptr<const BeamModes> modes, const M3<double>& a_ref, double stiffness_factor,
                            double structural_damping, double buoyed_weight_per_length)
-    : modes_(std::move(modes)), a_ref_(a_ref), weight_per_length_(buoyed_weight_per_length) {
-  stiffness_ = stiffness_factor * modes_->stiffness();
-  damping_ = structural_damping * stiffness_;
-  axial_stiffness_ = stiffness_(2, 2);
-}
+    : FlexibleBeam(modes, std::make_shared<BeamElasticity>(*modes, stiffness_factor, structural_damping), a_ref,
+                   buoyed_weight_per_length) {}
 
 M3<double> FlexibleBeam::orientation(const double* q) const {
   return mul_ref(a_ref_, cardan_of(V3<double>{q[3], q[4], q[5]}));
@@ -127,7 +135,7 @@ void FlexibleBeam::add_own_forces(const double* q, const double* qd, const Frame
   const int H = modes_->count();
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, H), wd(qd + 6, H);
   Eigen::Map<Eigen::VectorXd> fw(f + 6, H);
-  fw -= stiffness_.lazyProduct(w) + damping_.lazyProduct(wd);
+  fw -= elastic_->stiffness.lazyProduct(w) + elastic_->damping.lazyProduct(wd);
   {  // second-order axial strain: U += k_a (w2 g + g^2 / 2)
     const BeamVector Gw = inv().geometric.lazyProduct(w);
     const double g = 0.5 * ordered_dot(w, Gw), e = w[2] + g;
@@ -192,14 +200,14 @@ void FlexibleBeam::add_gravity_stiffness(const double* q, const FrameRotation& f
 double FlexibleBeam::strain_energy(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
   const double g = 0.5 * ordered_dot(w, inv().geometric * w);
-  return 0.5 * ordered_dot(w, stiffness_ * w) + axial_stiffness_ * (w[2] * g + 0.5 * g * g);
+  return 0.5 * ordered_dot(w, elastic_->stiffness * w) + axial_stiffness_ * (w[2] * g + 0.5 * g * g);
 }
 
 BeamMatrix FlexibleBeam::elastic_hessian(const double* q) const {
   const Eigen::Map<const Eigen::VectorXd> w(q + 6, modes_->count());
   const BeamVector Gw = inv().geometric.lazyProduct(w);
   const double g = 0.5 * ordered_dot(w, Gw), e = w[2] + g;
-  BeamMatrix h = stiffness_ + axial_stiffness_ * (e * inv().geometric + Gw * Gw.transpose());
+  BeamMatrix h = elastic_->stiffness + axial_stiffness_ * (e * inv().geometric + Gw * Gw.transpose());
   h.col(2) += axial_stiffness_ * Gw;
   h.row(2) += axial_stiffness_ * Gw.transpose();
   return h;

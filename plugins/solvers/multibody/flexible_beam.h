@@ -36,8 +36,20 @@ struct BeamInertia {
   BeamVector forces;  // n, k_q (quadratic velocity terms)
 };
 
+// A beam's modal stiffness and structural damping (H x H), exactly sized: the beams of one
+// section with the same compensation share one (the model builder's cache), so a 20 km
+// string holds a few of them instead of 4303 pairs of 24 x 24 inline matrices (40 MB that
+// every evaluation strided through).
+struct BeamElasticity {
+  Eigen::MatrixXd stiffness, damping;
+  BeamElasticity(const BeamModes& modes, double stiffness_factor, double structural_damping);
+};
+
 class FlexibleBeam {
  public:
+  FlexibleBeam(std::shared_ptr<const BeamModes> modes, std::shared_ptr<const BeamElasticity> elasticity,
+               const M3<double>& a_ref, double buoyed_weight_per_length);
+  // With its own elasticity (stiffness_factor: the connections' compensation).
   FlexibleBeam(std::shared_ptr<const BeamModes> modes, const M3<double>& a_ref, double stiffness_factor,
                double structural_damping, double buoyed_weight_per_length);
 
@@ -47,8 +59,8 @@ class FlexibleBeam {
   double mass() const { return modes_->mass(); }
   const BeamModes& modes() const { return *modes_; }
   const M3<double>& a_ref() const { return a_ref_; }
-  const BeamMatrix& stiffness() const { return stiffness_; }  // H x H, modal
-  const BeamMatrix& damping() const { return damping_; }      // H x H, structural
+  const Eigen::MatrixXd& stiffness() const { return elastic_->stiffness; }  // H x H, modal
+  const Eigen::MatrixXd& damping() const { return elastic_->damping; }      // H x H, structural
 
   M3<double> orientation(const double* q) const;
   // The frame's rotation at q with its derivatives (spatial_math.h). The functions below
@@ -83,7 +95,7 @@ class FlexibleBeam {
  private:
   std::shared_ptr<const BeamModes> modes_;
   M3<double> a_ref_;
-  BeamMatrix stiffness_, damping_;
+  std::shared_ptr<const BeamElasticity> elastic_;
   double axial_stiffness_ = 0.0;  // k_a
   double weight_per_length_;
   // The integrals that do not depend on w: the section's, shared.

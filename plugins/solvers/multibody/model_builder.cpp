@@ -113,6 +113,8 @@ MultibodyModel build_model(const ModelSource& src, const Operation& op, const Mo
 
   // Beams; one set of modes per distinct section.
   std::map<std::pair<std::size_t, long long>, std::shared_ptr<const BeamModes>> mode_cache;
+  // and one elasticity per set of modes and compensation factor (the same factor to the bit)
+  std::map<std::pair<const BeamModes*, double>, std::shared_ptr<const BeamElasticity>> elasticity_cache;
   m.beams.reserve(nb);
   m.offsets.reserve(nb + 1);
   m.beam_component.reserve(nb);
@@ -125,7 +127,9 @@ MultibodyModel build_model(const ModelSource& src, const Operation& op, const Mo
     auto& modes = mode_cache[key];
     if (!modes) modes = std::make_shared<BeamModes>(section_of(c, L), opt.normal_modes);
     const double factor = L / (L - removed[i]);
-    m.beams.emplace_back(modes, frames[i], factor, opt.structural_damping, c.buoyed_weight);
+    auto& elasticity = elasticity_cache[{modes.get(), factor}];
+    if (!elasticity) elasticity = std::make_shared<BeamElasticity>(*modes, factor, opt.structural_damping);
+    m.beams.emplace_back(modes, elasticity, frames[i], c.buoyed_weight);
     m.offsets.push_back(m.offsets.back() + m.beams.back().size());
     m.beam_component.push_back(segs[i].component);
     torsion_compliance += L / c.GJ();

@@ -171,7 +171,7 @@ TEST(MultibodyJacobians, BeamElasticForcesMatchTheirHessianAndDamping) {
       z[6 + l] = z0 - h;
       b.add_own_forces(q.data(), v.data(), fm.data());
       z[6 + l] = z0;
-      const Eigen::MatrixXd ref = which == 0 ? b.elastic_hessian(q.data()) : b.damping();
+      const Eigen::MatrixXd ref = which == 0 ? Eigen::MatrixXd(b.elastic_hessian(q.data())) : b.damping();
       for (int i = 0; i < H; ++i) {
         const double fd = (fp[6 + i] - fm[6 + i]) / (2 * h);
         // Gravity adds a term through the modal shapes of the samples: tiny next to EI/L^3.
