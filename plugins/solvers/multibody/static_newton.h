@@ -32,8 +32,16 @@ struct StaticNewtonOptions {
   // within 1 on the length family, and a node a long step throws at the wall is watched
   // (watch_closing_contacts).
   double max_translation = 0.02;
-  double initial_lambda = 1e2;   // 1/s2: weight of the mass matrix in the first steps
-  double lambda_decrease = 0.1;  // lambda shrinks by this after a full step (grows x2 after a cut one)
+  double initial_lambda = 1e2;  // 1/s2: weight of the mass matrix in the first steps
+  // lambda shrinks by this after a full step (grows x2 after a cut one). Each damped step
+  // leaves lambda / (lambda + omega^2) of a mode's error, and the string's softest modes
+  // (stretch, twist: omega^2 ~ 10 s^-2 on 2.5 km, 0.15 on 20 km) soften with the square of
+  // its length: by tenths (lambda 20, 2, 0.2, 0.02) a 20 km string still kept 56 % and 11 %
+  // of its stretch error in the last two damped steps, where a 2.5 km one kept 2 % and 0.2 %,
+  // so the long strings took two more iterations. By fiftieths (4, 0.08, then plain Newton)
+  // the family of tests/bench takes 99 iterations instead of 120, 6 on every operation
+  // of 20 km (docs/performance.md, "A length-independent iteration count").
+  double lambda_decrease = 0.02;
   // 1/s2: below it lambda is 0 (plain Newton). Well below omega^2 of the string's lowest
   // axial and torsional modes (0.1-1 s^-2 for 10-20 km): at 1.0 the damped steps
   // converged by a factor ~0.9 per step on a 15 km string.

@@ -95,8 +95,10 @@ struct WallSpan {
 // q1 towards the first wall above the jump and q2 towards the second below it; leaving the
 // first wall tangentially at s0 - a and meeting the second at s0 + b, the gap d between
 // the walls is crossed by y = q1 (s - s0 + a)^2 / 2T, then d - q2 (s0 + b - s)^2 / 2T,
-// with q1 a = q2 b (the slopes match) and a^2 q1 (1 + q1 / q2) = 2 d T.
-void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V3<double>>& lateral) {
+// with q1 a = q2 b (the slopes match) and a^2 q1 (1 + q1 / q2) = 2 d T. The nodes it takes
+// off both walls are added to `lifted`.
+void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V3<double>>& lateral,
+                               std::vector<int>& lifted) {
   const std::vector<V3<double>> wall = lateral;
   const int n = static_cast<int>(nodes.size());
   // Node k's load if the chain presses it on the same wall as side (within 60 degrees), else 0.
@@ -120,10 +122,15 @@ void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V
       for (int k = from, c = 0; c < 3 && k >= 1 && k < n; k += step, ++c) q = std::max(q, load_on(k, side));
       return q;
     };
-    // The load of the node nearest md, on the given wall.
+    // The load of the node nearest md on the given wall, the jump's own two excepted: an
+    // end of the span within a beam of the jump (a tension's pull into the curve far above
+    // the weight below: erd-20km trip out at md 1263, a = 3.3 m, b = 36 m) would be judged by
+    // a node that takes part of the change of curvature only (495 N/m of the 1605 beyond).
     const auto load_at = [&](double md, const V3<double>& side) {
       int k = 1;
       while (k + 1 < n && std::abs(nodes[k + 1].md - md) < std::abs(nodes[k].md - md)) ++k;
+      if (k == i) k = i - 1;
+      if (k == i + 1) k = std::min(i + 2, n - 1);
       return load_on(k, side);
     };
     const double q1 = side_load(i - 1, -1, wall[i]), q2 = side_load(i + 2, 1, wall[i + 1]);
@@ -146,6 +153,7 @@ void cross_the_hole_as_a_cable(const std::vector<WallSpan>& nodes, std::vector<V
       double f = std::clamp(y / gap, 0.0, 1.0);
       if (f < 0.2) f = 0.0;
       if (f > 0.8) f = 1.0;
+      if (f > 0.0 && f < 1.0) lifted.push_back(k);
       lateral[k] = add(wall[i], scale(f, across));
     }
   }
@@ -292,7 +300,22 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
                                  c.hole[place.hole_section].diameter, place);
     for (int k = 0; k < 3; ++k) st.lateral[i][k] = r * cc.direction[k];
   }
-  cross_the_hole_as_a_cable(spans, st.lateral);
+  std::vector<int> lifted;
+  cross_the_hole_as_a_cable(spans, st.lateral, lifted);
+  // A node the cable lifts off the wall has no friction: the tension and torque above it
+  // lose what the chain's contact there added (the chain's force jump at the node). Left
+  // in, they put the string above out of balance by it (erd-20km trip out: 3.7 kN at the
+  // seven nodes its cables at md 1263 and 2800 lift), and Newton settles that stretch by
+  // sliding every node on the wall below, which the line search cuts where the hole
+  // curves (the 14 deg / 30 m dogleg 360 m above TD).
+  for (int k : lifted) {
+    const double friction_force = chain.nodes[k].tension_above - chain.nodes[k].tension_below;
+    const double friction_torque = chain.nodes[k].torque_above - chain.nodes[k].torque_below;
+    for (int j = 0; j < std::min(k, nb); ++j) {
+      st.tension[j] -= friction_force;
+      st.torque[j] -= friction_torque;
+    }
+  }
   set_initial_from_static(model, st, x);
   return "";
 }

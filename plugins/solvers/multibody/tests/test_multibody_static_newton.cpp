@@ -71,12 +71,12 @@ WithAndWithout with_and_without(const std::string& file, int op, void (*switch_o
   return {solve_from_start(yaml, op, StaticNewtonOptions{}, plugins), solve_from_start(yaml, op, off, plugins)};
 }
 
-// s-well's rotary drilling: the full step of the second iteration puts a node at the
-// build on the wall, which the matrix at the point before it has no stiffness for.
-// Halving crept towards the wall (12 iterations); the step from the trial point, with
-// that contact in its matrix, goes on from there (8).
+// case-w's trip out: a full step early in the solve puts nodes on the wall, which the
+// matrix at the point before it has no stiffness for. Halving crept towards the wall (14
+// iterations); the step from the trial point, with those contacts in its matrix, goes on
+// from there (7, one of them the watched step's).
 TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
-  const WithAndWithout r = with_and_without(std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml", 3,  // rotary drilling
+  const WithAndWithout r = with_and_without(std::string(TDSIM_TEST_DATA) + "/checks/case-w.yaml", 0,  // trip out
                                             [](StaticNewtonOptions& o) { o.watch_closing_contacts = false; });
   expect_same_rest(r.with, r.without);
   EXPECT_GE(r.with.report.watched_kept, 1);
@@ -88,7 +88,7 @@ TEST(MultibodyStaticNewton, AStepThatClosesAContactIsWatchedNotHalved) {
 // against friction, so Newton must find the twist of 15 km of string (GJ / L about 70
 // N*m/rad) while its nodes move by millimetres. With the spins' pseudo-inertia only as
 // large as their polar one, the damped steps spun the frames by radians and the line
-// search cut them (15 iterations); with the tilts' (m L^2 / 12): 8.
+// search cut them (22 iterations); with the tilts' (m L^2 / 12): 7.
 TEST(MultibodyStaticNewton, TheSpinsAreDampedLikeTheTilts) {
   const WithAndWithout r = with_and_without(std::string(TDSIM_TEST_DATA) + "/../bench/cases/erd-15km.yaml",
                                             1,  // rotating off bottom
@@ -97,19 +97,23 @@ TEST(MultibodyStaticNewton, TheSpinsAreDampedLikeTheTilts) {
   EXPECT_LT(r.with.report.iterations, r.without.report.iterations);
 }
 
-// erd-10km rotating off bottom, judged by its largest residual alone, stopped at 0.35 N
-// with the surface torque 137 N*m (0.52 %) too high: a twist error spread over 2189
-// beams is a hundredth of a newton per beam. The top's reaction, which sums it, must have settled
-// too: the torque is then that of a solve run on to the residual's roundoff floor.
+// erd-10km rotating off bottom with lambda shrinking by tenths (the schedule before
+// StaticNewtonOptions::lambda_decrease was 0.02), judged by its largest residual alone,
+// stopped with the surface torque 126 N*m (0.48 %) too high: a twist error spread
+// over 2189 beams is a hundredth of a newton per beam. The top's reaction, which sums it,
+// must have settled too: the torque is then that of a solve run on to the residual's
+// roundoff floor.
 TEST(MultibodyStaticNewton, TheSurfaceTorqueHasSettledWhenItStops) {
   Plugins plugins;
   const std::string yaml = file_text(std::string(TDSIM_SHARE_DIR) + "/cases/erd-10km.yaml");
   const int op = 1;  // rotating off bottom
-  StaticNewtonOptions to_floor, largest_only;
+  StaticNewtonOptions tenths;
+  tenths.lambda_decrease = 0.1;
+  StaticNewtonOptions to_floor = tenths, largest_only = tenths;
   to_floor.residual_tolerance = 1e-3;  // below the floor (0.3 N): it runs until it stalls
   to_floor.stall_iterations = 10;
   largest_only.reaction_tolerance = HUGE_VAL;
-  const Rest a = solve_from_start(yaml, op, StaticNewtonOptions{}, plugins);
+  const Rest a = solve_from_start(yaml, op, tenths, plugins);
   const Rest floor = solve_from_start(yaml, op, to_floor, plugins);
   const Rest b = solve_from_start(yaml, op, largest_only, plugins);
   ASSERT_TRUE(a.report.converged) << a.report.message;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "eigen_sparse_solver.h"
 #include "multibody_test_support.h"
@@ -183,6 +185,39 @@ TEST(MultibodyStaticStart, TheStringCrossesTheHoleWhereABuildEnds) {
   }
   ASSERT_GT(free_span, 5.0);  // m: at rest the string crosses the hole (the test needs it)
   EXPECT_LT(worst, 0.25 * gap) << "m, at md " << worst_md << " m; free span " << free_span << " m";
+}
+
+// erd-20km pulled out (tests/bench's length family): at the end of the build (md 1263) the
+// tension (1.2 MN) presses the string on the inside of the curve with 1.6 kN/m, eleven
+// times its weight below, so the cable across the hole leaves that wall 3.3 m above the
+// jump and meets the low side 36 m below it; at md 2800 another lifts three nodes. The
+// start takes both cables, and their nodes' friction out of the tension above them
+// (3.7 kN): its hook load is then the equilibrium's within 0.1 % (measured 0.06 %; with the
+// jump kept at md 1263 and the friction left in, 0.28 % high, and Newton opened the span
+// one node per iteration).
+TEST(MultibodyStaticStart, ItsHookLoadHasNoFrictionWhereItCrossesTheHole) {
+  Plugins plugins;
+  std::ifstream in(std::string(TDSIM_TEST_DATA) + "/../bench/cases/erd-20km.yaml");
+  std::stringstream yaml;
+  yaml << in.rdbuf();
+  const int op = 2;  // trip out
+  auto t = testing::make_model(yaml.str(), ModelOptions{}, plugins, op);
+  const MultibodyModel& m = t->model;
+  ASSERT_EQ(t->kase.operations[op].name, "trip out");
+  AlignedVector x = m.initial_state;
+  ASSERT_EQ(start_from_static_chain(t->kase, t->kase.operations[op], t->source, m, 1, plugins.friction(),
+                                    &plugins.contact(), x),
+            "");
+  SystemAssembly sys(m, 1);
+  const AlignedVector zero(m.size(), 0.0);
+  sys.evaluate(x.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
+  const double start_hook = std::abs(sys.top_reaction()[2]);
+  auto solver = make_eigen_sparse_solver();
+  const StaticNewtonReport rep = solve_static(sys, *solver, x, StaticNewtonOptions{});
+  ASSERT_TRUE(rep.converged) << rep.message;
+  sys.evaluate(x.data(), zero.data(), zero.data(), false, 0.0, 0.0, 1.0);
+  const double rest_hook = std::abs(sys.top_reaction()[2]);
+  EXPECT_NEAR(start_hook, rest_hook, 1e-3 * rest_hook);
 }
 
 }  // namespace
