@@ -58,7 +58,12 @@ LockupAnalysis lockup_from_transfer(const std::vector<double>& transfer, const A
         break;
       }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "the compression at the top grows %.3g times as fast as the WOB", out.top_transfer);
+  if (fold)
+    std::snprintf(buf, sizeof buf,
+                  "past the fold of the load path: the compression at the top would fall by %.3g N per N more WOB",
+                  -out.top_transfer);
+  else
+    std::snprintf(buf, sizeof buf, "the compression at the top grows %.3g times as fast as the WOB", out.top_transfer);
   out.message = buf;
   return out;
 }

@@ -220,6 +220,8 @@ TEST(MultibodyBuckledShape, LockupFromTheWobTransfer) {
   LockupAnalysis fold = lockup_from_transfer({-50.0, -3.0, 5.0, 2.0, 1.0}, md);
   EXPECT_TRUE(fold.locked);
   EXPECT_DOUBLE_EQ(fold.md, 10.0);
+  EXPECT_NE(fold.message.find("fold"), std::string::npos) << fold.message;
+  EXPECT_NE(fold.message.find("fall by 50 N per N"), std::string::npos) << fold.message;
   // A node's own dip below zero (a curve's friction shifting with the load) while the top
   // still pushes: not locked.
   EXPECT_FALSE(lockup_from_transfer({1.5, 1.2, 1.1, -0.02, 1.0}, md).locked);
