@@ -4,7 +4,8 @@
 # be given: a later file's run of the same engine, length and operation replaces an
 # earlier one (so a three-step-only run can be added to a run of the other engines).
 # Writes OUT/length-scaling.png (default docs/figures), OUT/data/length-scaling.dat and
-# prints the Markdown table (length x operation: Newton iterations, CPU and wall time).
+# prints the Markdown tables (length x operation: Newton iterations, CPU and wall time; the
+# exponent of the CPU time's growth with the length).
 # CPU time is plotted: every run is on 1 thread, and on the shared machine the wall time
 # also counts the other users' load.
 # Usage: tests/bench/plot_length_scaling.sh [--out DIR] FILE.json...
@@ -58,6 +59,25 @@ for e in engines:
             nc = "" if r["conv"] else " (not converged)"
             cells.append(f"{it}{r['cpu']:.3g} / {r['wall']:.3g} s, {r['hook']:.2f} kN{nc}")
         print(f"| {e} | {L:g} km | " + " | ".join(cells) + " |")
+# The growth exponent p of CPU time ~ length^p, a least-squares fit of log time against log
+# length over every length an engine ran (1: linear), per operation.
+import math
+print()
+print("| engine | " + " | ".join(ops) + " | lengths |")
+print("| --- | " + " | ".join("---" for _ in ops) + " | --- |")
+for e in engines:
+    cells, count = [], 0
+    for o in ops:
+        pts = [(math.log(L), math.log(runs[(e, L, o)]["cpu"])) for L in lengths if (e, L, o) in runs]
+        count = max(count, len(pts))
+        if len(pts) < 2:
+            cells.append("-")
+            continue
+        mx = sum(x for x, _ in pts) / len(pts)
+        my = sum(y for _, y in pts) / len(pts)
+        slope = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
+        cells.append(f"{slope:.2f}")
+    print(f"| {e} | " + " | ".join(cells) + f" | {count} |")
 PY
 gnuplot <<GP
 set terminal pngcairo size 900,600 font ",11"
