@@ -151,10 +151,12 @@ struct StaticRest {
   StabilityLoopReport stability;
 };
 
-StaticRest solve_to_stable_rest(const RunOptions& opt, SystemAssembly& sys, LinearSolver& solver, AlignedVector& x) {
+StaticRest solve_to_stable_rest(const RunOptions& opt, SystemAssembly& sys, LinearSolver& solver, AlignedVector& x,
+                                const std::function<void(const std::string&)>& progress) {
   StaticRest out;
   StaticNewtonOptions so;
   so.residual_tolerance = opt.integrator.residual_tol;
+  so.progress = progress;
   out.last = solve_static(sys, solver, x, so);
   out.iterations = out.last.iterations;
   out.history = out.last.history;
@@ -164,6 +166,7 @@ StaticRest solve_to_stable_rest(const RunOptions& opt, SystemAssembly& sys, Line
       [&](AlignedVector& xx, const StabilityAnalysis& before) {
         StaticDescentOptions descent;
         descent.residual_tolerance = so.residual_tolerance;
+        descent.progress = progress;
         const double lowest = before.eigenvalues.front();
         descent.initial_shift = lowest < 0.0 ? -2.0 * lowest : std::max(lowest, 1e-3);
         out.last = solve_static_descent(sys, solver, xx, descent);
@@ -185,11 +188,12 @@ StaticRest solve_to_stable_rest(const RunOptions& opt, SystemAssembly& sys, Line
 // solve for. Returns what the run's message says of it; stability: the way's stability
 // loop, left empty (no analysis, no perturbations) where x stays at the start.
 std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemAssembly& sys, LinearSolver& solver,
-                                  AlignedVector& x, StabilityLoopReport& stability) {
+                                  AlignedVector& x, StabilityLoopReport& stability,
+                                  const std::function<void(const std::string&)>& progress) {
   stability = {};
   if (first_way) return "; equilibrium: by integration (friction from the motion)";
   AlignedVector solved = x;
-  const StaticRest rest = solve_to_stable_rest(opt, sys, solver, solved);
+  const StaticRest rest = solve_to_stable_rest(opt, sys, solver, solved, progress);
   char buf[240];
   if (rest.last.converged) {
     x = std::move(solved);
@@ -207,9 +211,10 @@ std::string newton_to_equilibrium(const RunOptions& opt, bool first_way, SystemA
 }
 
 EngineResult run_static_newton(const Operation& op, const RunOptions& opt, SystemAssembly& sys, LinearSolver& solver,
-                               AlignedVector& x, const std::string& note) {
+                               AlignedVector& x, const std::string& note,
+                               const std::function<void(const std::string&)>& progress) {
   const int n = sys.size();
-  StaticRest rest = solve_to_stable_rest(opt, sys, solver, x);
+  StaticRest rest = solve_to_stable_rest(opt, sys, solver, x, progress);
   const StaticNewtonReport& sr = rest.last;
   const int iterations = rest.iterations;
   std::vector<std::vector<double>>& history = rest.history;
@@ -395,10 +400,10 @@ EngineResult run_operation(const Case& c, const Operation& op, const EngineConte
   if (opt.algorithm == Algorithm::ThreeStep || opt.algorithm == Algorithm::StaticNewton)
     note = start_from_static_chain(c, op, src, model, opt.model.beams_per_joint, *ctx.friction, ctx.contact, x);
   if (opt.imperfection_amplitude > 0.0) apply_imperfection(model, opt.imperfection_amplitude, opt.imperfection_seed, x);
-  if (opt.algorithm == Algorithm::StaticNewton) return run_static_newton(op, opt, sys, *solver, x, note);
+  if (opt.algorithm == Algorithm::StaticNewton) return run_static_newton(op, opt, sys, *solver, x, note, ctx.progress);
   if (opt.algorithm == Algorithm::ThreeStep && opt.equilibrium == Equilibrium::Newton) {
     StabilityLoopReport stability;
-    note += newton_to_equilibrium(opt, first_way, sys, *solver, x, stability);
+    note += newton_to_equilibrium(opt, first_way, sys, *solver, x, stability, ctx.progress);
     return run_integration(op, ctx, opt, sys, *solver, x, note, &stability);
   }
   return run_integration(op, ctx, opt, sys, *solver, x, note, nullptr);

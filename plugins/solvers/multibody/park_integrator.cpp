@@ -306,25 +306,21 @@ std::string newton_failure_message(double t, double h) {
   return buf;
 }
 
-// Progress at most once per interval of wall time.
+// The integration's progress line, at most once per interval of wall time.
 class ProgressReport {
  public:
   ProgressReport(const std::function<void(const std::string&)>& progress, double interval)
-      : progress_(progress), interval_(interval) {}
+      : throttle_(progress, interval) {}
   void operator()(double t, const IntegrationReport& rep, double h) {
-    if (!progress_ || std::chrono::duration<double>(clock::now() - last_).count() < interval_) return;
-    last_ = clock::now();
+    if (!throttle_.due()) return;
     char buf[200];
     std::snprintf(buf, sizeof buf, "multibody: t = %.4f s, kinetic energy %.4g J, residual %.4g N, step %.3g s", t,
                   rep.kinetic_energy, rep.residual, h);
-    progress_(buf);
+    throttle_.send(buf);
   }
 
  private:
-  using clock = std::chrono::steady_clock;
-  const std::function<void(const std::string&)>& progress_;
-  double interval_;
-  clock::time_point last_ = clock::now();
+  ProgressThrottle throttle_;
 };
 
 }  // namespace

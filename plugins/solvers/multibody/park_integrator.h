@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "progress_throttle.h"
 #include "system_assembly.h"
 #include "tdsim/linear_solver.h"
 #include "tdsim/parameter_table.h"
@@ -56,8 +57,8 @@ struct IntegratorOptions {
   double residual_tol = 1.0;        // N
   double max_time = 120.0;          // s of simulated time
   long max_steps = 2000000;
-  double progress_interval = 0.5;  // s of wall time
-  double min_time = 0.0;           // s: do not stop before
+  double progress_interval = kProgressInterval;  // s of wall time
+  double min_time = 0.0;                         // s: do not stop before
   // Steady motion instead of rest (the first way of friction: the string slides and turns
   // with the operation): stop when, over the last steady_window seconds, the top
   // reactions (hook load, surface torque) and the kinetic energy vary by less than

@@ -50,7 +50,7 @@ bool shift_to_positive_definite(SystemAssembly& sys, SymmetricBlockCholesky& cho
 // (rep: its iterations appended to the history). Returns true where it reached the
 // positive definite region (a full step with mu = 0): the plain solve takes over there.
 bool descend(SystemAssembly& sys, LinearSolver& solver, AlignedVector& x, const StaticDescentOptions& opt,
-             double mu_start, int budget, StaticNewtonReport& rep) {
+             double mu_start, int budget, StaticNewtonReport& rep, ProgressThrottle& progress) {
   const MultibodyModel& m = sys.model();
   const int n = sys.size();
   const AlignedVector zero(n, 0.0);
@@ -69,6 +69,12 @@ bool descend(SystemAssembly& sys, LinearSolver& solver, AlignedVector& x, const 
     rep.residual = static_residual(sys);
     rep.iterations = it;
     rep.history.push_back({static_cast<double>(it), 0.0, rep.residual});
+    if (progress.due()) {
+      char line[140];
+      std::snprintf(line, sizeof line, "static descent off an unstable equilibrium: iteration %d, residual %.4g N", it,
+                    rep.residual);
+      progress.send(line);
+    }
     if (!std::isfinite(rep.residual)) break;
     if (rep.residual < opt.residual_tolerance) {
       rep.converged = true;
@@ -136,11 +142,14 @@ StaticNewtonReport solve_static_descent(SystemAssembly& sys, LinearSolver& solve
   // |R| where a contact opens), the descent again from there with a small mu, and so on
   // within the iteration budget.
   double mu = std::max(opt.initial_shift, 1e-9);
+  ProgressThrottle progress(opt.progress, opt.progress_interval);
   while (rep.iterations < opt.max_iterations) {
-    const bool handed_over = descend(sys, solver, x, opt, mu, opt.max_iterations - rep.iterations, rep);
+    const bool handed_over = descend(sys, solver, x, opt, mu, opt.max_iterations - rep.iterations, rep, progress);
     if (rep.converged || !handed_over || !std::isfinite(rep.residual)) break;
     StaticNewtonOptions plain;
     plain.residual_tolerance = opt.residual_tolerance;
+    plain.progress = opt.progress;
+    plain.progress_interval = opt.progress_interval;
     plain.max_iterations = std::max(1, opt.max_iterations - rep.iterations);
     const StaticNewtonReport last = solve_static(sys, solver, x, plain);
     for (auto row : last.history) {

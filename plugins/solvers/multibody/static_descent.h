@@ -33,6 +33,9 @@ struct StaticDescentOptions {
   double max_translation = 0.01;    // m per iteration, step limit of any frame origin
   double initial_shift = 1e3;       // N/m: mu at the start (typically twice minus the lowest eigenvalue)
   int max_step_cuts = 12;           // halvings of a step in the line search
+  // As StaticNewtonOptions::progress.
+  std::function<void(const std::string&)> progress;
+  double progress_interval = kProgressInterval;  // s
 };
 
 StaticNewtonReport solve_static_descent(SystemAssembly& sys, LinearSolver& solver, AlignedVector& x,

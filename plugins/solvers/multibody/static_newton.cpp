@@ -92,12 +92,18 @@ StaticNewtonReport solve_static(SystemAssembly& sys, LinearSolver& solver, Align
   bool moved = true, refused_below_tolerance = false;
   double best = HUGE_VAL;
   int best_iteration = 0;
+  ProgressThrottle progress(opt.progress, opt.progress_interval);
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (lambda < opt.lambda_floor) lambda = 0.0;
     evaluate_newton_matrix(x);
     rep.residual = static_residual(sys);
     rep.iterations = it;
     rep.history.push_back({static_cast<double>(it), 0.0, rep.residual});
+    if (progress.due()) {
+      char line[120];
+      std::snprintf(line, sizeof line, "static Newton: iteration %d, residual %.4g N", it, rep.residual);
+      progress.send(line);
+    }
     if (!std::isfinite(rep.residual)) break;
     if (moved) {
       top_change = 0.0;

@@ -9,9 +9,11 @@
 #pragma once
 
 #include "aligned_vector.h"
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "progress_throttle.h"
 #include "system_assembly.h"
 #include "tdsim/linear_solver.h"
 
@@ -19,7 +21,11 @@ namespace tdsim::multibody {
 
 struct StaticNewtonOptions {
   int max_iterations = 300;
-  double residual_tolerance = 1.0;  // N (static_residual)
+  // A line on the solve's progress (iteration, residual) at most once per
+  // progress_interval of wall time (ProgressThrottle); may be empty.
+  std::function<void(const std::string&)> progress;
+  double progress_interval = kProgressInterval;  // s
+  double residual_tolerance = 1.0;               // N (static_residual)
   // N, N*m: and the last step changed the held top's reaction (force, generalised moment)
   // by less than this. The residual's largest component misses a twist error spread over
   // the string: erd-10km rotating off bottom stood at 0.35 N with the surface torque

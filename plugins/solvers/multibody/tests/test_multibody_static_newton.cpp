@@ -5,8 +5,10 @@
 #include "aligned_vector.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "eigen_sparse_solver.h"
 #include "multibody_test_support.h"
@@ -121,6 +123,38 @@ TEST(MultibodyStaticNewton, TheSurfaceTorqueHasSettledWhenItStops) {
   EXPECT_NEAR(a.torque, floor.torque, 1e-6 * floor.torque);
   EXPECT_NEAR(a.hook_load, floor.hook_load, 1e-6 * floor.hook_load);
   EXPECT_GT(std::abs(b.torque - floor.torque), 1e-3 * floor.torque);  // what it guards against
+}
+
+// Progress (a long solve's line on stderr): with no interval one line per iteration, the
+// iterations counting up and the last at the converged residual; with an interval longer
+// than the solve, none.
+TEST(MultibodyStaticNewton, ReportsItsProgressOncePerInterval) {
+  Plugins plugins;
+  const std::string yaml = file_text(std::string(TDSIM_TEST_DATA) + "/checks/s-well.yaml");
+  std::vector<std::string> lines;
+  StaticNewtonOptions every;
+  every.progress = [&](const std::string& line) { lines.push_back(line); };
+  every.progress_interval = 0.0;
+  const Rest r = solve_from_start(yaml, 0, every, plugins);
+  ASSERT_TRUE(r.report.converged) << r.report.message;
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_LE(lines.size(), static_cast<std::size_t>(r.report.iterations + 1));
+  int last = -1;
+  double residual = HUGE_VAL;
+  for (const std::string& line : lines) {
+    int it = -1;
+    ASSERT_EQ(std::sscanf(line.c_str(), "static Newton: iteration %d, residual %lf N", &it, &residual), 2) << line;
+    EXPECT_GT(it, last) << line;
+    last = it;
+  }
+  EXPECT_EQ(last, r.report.iterations);
+  EXPECT_LT(residual, every.residual_tolerance);
+
+  lines.clear();
+  StaticNewtonOptions seldom = every;
+  seldom.progress_interval = 1e9;
+  ASSERT_TRUE(solve_from_start(yaml, 0, seldom, plugins).report.converged);
+  EXPECT_TRUE(lines.empty()) << lines.front();
 }
 
 }  // namespace
