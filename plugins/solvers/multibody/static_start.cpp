@@ -308,10 +308,13 @@ std::string start_from_static_chain(const Case& c, const Operation& op, const Mo
   // seven nodes its cables at md 1263 and 2800 lift), and Newton settles that stretch by
   // sliding every node on the wall below, which the line search cuts where the hole
   // curves (the 14 deg / 30 m dogleg 360 m above TD).
+  // (Once per node: two cables' spans may share one.)
+  std::sort(lifted.begin(), lifted.end());
+  lifted.erase(std::unique(lifted.begin(), lifted.end()), lifted.end());
   for (int k : lifted) {
     const double friction_force = chain.nodes[k].tension_above - chain.nodes[k].tension_below;
     const double friction_torque = chain.nodes[k].torque_above - chain.nodes[k].torque_below;
-    for (int j = 0; j < std::min(k, nb); ++j) {
+    for (int j = 0; j < k; ++j) {
       st.tension[j] -= friction_force;
       st.torque[j] -= friction_torque;
     }
